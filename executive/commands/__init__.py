@@ -1,0 +1,3 @@
+"""Subcommands of ``lucy``: each module exposes ``register(subparsers)``."""
+
+__all__: tuple[str, ...] = ()
