@@ -1,0 +1,95 @@
+"""Campaign report: Wilson intervals, the table, reasons, agreement, plots."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from executive.campaign import CampaignSpec
+from executive.report import summarise, wilson_interval, write_report
+
+# Reference values of the Wilson score interval computed by hand (z = 1.96).
+WILSON_TOL = 5e-4  # the published tables round to 3-4 digits
+
+
+@pytest.mark.parametrize(
+    ("k", "n", "low", "high"),
+    [(122, 150, 0.7435, 0.8680), (0, 10, 0.0, 0.2775), (10, 10, 0.7225, 1.0)],
+)
+def test_wilson_reference_values(k: int, n: int, low: float, high: float) -> None:
+    interval = wilson_interval(k, n)
+    assert interval.low == pytest.approx(low, abs=WILSON_TOL)
+    assert interval.high == pytest.approx(high, abs=WILSON_TOL)
+
+
+@given(st.integers(1, 500).flatmap(lambda n: st.tuples(st.integers(0, n), st.just(n))))
+def test_wilson_contains_the_estimate(kn: tuple[int, int]) -> None:
+    k, n = kn
+    interval = wilson_interval(k, n)
+    assert 0.0 <= interval.low <= k / n <= interval.high <= 1.0
+
+
+def _record(
+    obj: str, scene: str, i: int, *, ok: bool, robot: str | None, ref: str | None
+):
+    return {
+        "trial_id": f"{scene}/{obj}/{i:02d}",
+        "object": obj,
+        "scene": scene,
+        "seed": i,
+        "status": "success" if robot is None else "failure",
+        "failure": None
+        if robot is None
+        else {"reason": robot, "node": "g", "sim_time": 1},
+        "referee": {"success": ok, "reason": ref},
+        "paths": {
+            "t": [0, 1, 2],
+            "planned": [[0, 0, 0]] * 3,
+            "executed": [[0, 0, 0]] * 3,
+        },
+    }
+
+
+def test_report_table_reasons_and_agreement(tmp_path: Path) -> None:
+    records = [
+        _record("mug", "dining_table", 0, ok=True, robot=None, ref=None),
+        _record("mug", "dining_table", 1, ok=False, robot="slip", ref="slip"),
+        _record("mug", "dining_table", 2, ok=False, robot="missed_grasp", ref="slip"),
+        # The robot believed it succeeded, the referee saw the object fall.
+        _record("mug", "coffee_table", 0, ok=False, robot=None, ref="slip"),
+        {
+            "trial_id": "coffee_table/mug/01",
+            "object": "mug",
+            "scene": "coffee_table",
+            "seed": 1,
+            "status": "error",
+            "error": {"type": "X", "message": "bad"},
+        },
+    ]
+    (tmp_path / "trials.jsonl").write_text(
+        "".join(json.dumps(r) + "\n" for r in records)
+    )
+    cells = summarise(records)
+    assert cells[("mug", "dining_table")].successes == 1
+    assert cells[("mug", "dining_table")].trials == 3
+    assert cells[("mug", "coffee_table")].errors == 1
+    spec = CampaignSpec(
+        name="t",
+        task="x",
+        scenes=("dining_table", "coffee_table"),
+        objects=("mug",),
+        seeds=(0, 1, 2),
+        reference={"mug": {"dining_table": 7, "coffee_table": 10}},
+    )
+    text = write_report(tmp_path, spec).read_text()
+    assert "| mug | 1 / 3 | 7 / 10 | 0 / 1 (1 err) | 10 / 10 |" in text
+    assert "slip x1, missed_grasp x1" in text or "missed_grasp x1, slip x1" in text
+    assert "agreed in 3 / 4 trials" in text  # trial cc/0 disagrees on the outcome
+    assert "matched the referee's in 1 / 2 trials" in text
+    assert (tmp_path / "success_heatmap.png").stat().st_size > 1000
+    assert (tmp_path / "paths.png").stat().st_size > 1000
+    assert "`coffee_table/mug/01`: X: bad" in text
