@@ -1,0 +1,209 @@
+r"""Weighted damped least squares (WDLS) differential IK and the whole-body split.
+
+Notation (paper numbering, Mitrevski et al.):
+
+* :math:`J \in \mathbb{R}^{m \times n}`: task Jacobian (``m`` task rows, ``n`` joints).
+* :math:`W_x = \mathrm{diag}(w_x)`: task weights; :math:`W_q = \mathrm{diag}(w_q)`:
+  joint weights (a large weight makes a joint move less).
+* :math:`\dot x`: desired task velocity; :math:`\dot q`: joint velocity.
+
+The WDLS solution (Nakamura & Hanafusa 1986; Wampler 1986; Chan & Lawrence 1988) is
+
+.. math::
+    \dot q = W_q^{-1} \tilde J^T (\tilde J W_q^{-1} \tilde J^T + \lambda^2 I)^{-1}
+        W_x^{1/2} \dot x, \qquad \tilde J = W_x^{1/2} J,
+
+computed here through the SVD of :math:`\tilde J W_q^{-1/2}` so that the damping
+can grow smoothly near singularity (Maciejewski & Klein 1988):
+:math:`\lambda^2 = \lambda_{\max}^2 (1 - (\sigma_{\min}/\epsilon)^2)` for
+:math:`\sigma_{\min} < \epsilon`, else 0.
+
+Whole-body split, eqs. (3)-(5): :math:`m_{cap} = \mathrm{clip}((\sigma_{\min} -
+\sigma_l) / (\sigma_h - \sigma_l), 0, 1)`, the arm takes :math:`m_{cap} v` and the
+base :math:`(1 - m_{cap}) v`. The clip at 0 is the fix of the original code, which
+forgot the lower bound (a negative capability drove the base beyond ``v``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = (
+    "DampingParams",
+    "WDLSSolution",
+    "capability",
+    "limit_joint_velocities",
+    "split_velocity",
+    "wdls",
+)
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class DampingParams:
+    r"""Singularity-robust damping.
+
+    Attributes:
+        lambda_max: largest damping factor, applied at :math:`\sigma_{\min} = 0`.
+        epsilon: singular value below which damping starts.
+    """
+
+    lambda_max: float = 0.05
+    epsilon: float = 0.05
+
+    def __post_init__(self) -> None:
+        """Validate ranges."""
+        if self.lambda_max < 0.0 or self.epsilon <= 0.0:
+            raise ValueError(
+                f"need lambda_max >= 0 and epsilon > 0, got {self.lambda_max}, "
+                f"{self.epsilon}"
+            )
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class WDLSSolution:
+    r"""The result of one WDLS step.
+
+    Attributes:
+        qd: joint velocities ``(n,)``.
+        sigma_min: smallest singular value of the weighted Jacobian.
+        damping: the damping factor :math:`\lambda` that was used.
+    """
+
+    qd: FloatArray
+    sigma_min: float
+    damping: float
+
+
+def wdls(
+    jacobian: FloatArray,
+    task_velocity: FloatArray,
+    *,
+    task_weights: FloatArray | None = None,
+    joint_weights: FloatArray | None = None,
+    damping: DampingParams | None = None,
+) -> WDLSSolution:
+    """Solve one weighted damped least-squares step.
+
+    Args:
+        jacobian: task Jacobian ``(m, n)``.
+        task_velocity: desired task velocity ``(m,)``.
+        task_weights: per-row weights ``(m,)``, positive (default ones).
+        joint_weights: per-joint weights ``(n,)``, positive; larger moves less
+            (default ones).
+        damping: damping schedule (default :class:`DampingParams`).
+
+    Returns:
+        Joint velocities, the weighted Jacobian's smallest singular value and the
+        damping used.
+
+    Raises:
+        ValueError: shapes do not match or a weight is not positive.
+    """
+    jac = np.asarray(jacobian, dtype=np.float64)
+    xd = np.asarray(task_velocity, dtype=np.float64)
+    m, n = jac.shape
+    if xd.shape != (m,):
+        raise ValueError(f"task_velocity has shape {xd.shape}, expected ({m},)")
+    wx = np.ones(m) if task_weights is None else np.asarray(task_weights, float)
+    wq = np.ones(n) if joint_weights is None else np.asarray(joint_weights, float)
+    if wx.shape != (m,) or wq.shape != (n,):
+        raise ValueError(f"weights must have shapes ({m},) and ({n},)")
+    if np.any(wx <= 0.0) or np.any(wq <= 0.0):
+        raise ValueError("weights must be positive")
+    params = damping or DampingParams()
+    sx = np.sqrt(wx)
+    sq_inv = 1.0 / np.sqrt(wq)
+    jw = sx[:, None] * jac * sq_inv[None, :]
+    u, s, vt = np.linalg.svd(jw, full_matrices=False)
+    # min(m, n) singular values, descending: the last is the smallest.
+    sigma_min = float(s[-1])
+    lam2 = 0.0
+    if sigma_min < params.epsilon:
+        lam2 = params.lambda_max**2 * (1.0 - (sigma_min / params.epsilon) ** 2)
+    gains = s / (s * s + lam2) if lam2 > 0.0 else np.where(s > 1e-12, 1.0 / s, 0.0)
+    qd_w = vt.T @ (gains * (u.T @ (sx * xd)))
+    return WDLSSolution(
+        qd=sq_inv * qd_w, sigma_min=sigma_min, damping=float(np.sqrt(lam2))
+    )
+
+
+def limit_joint_velocities(
+    qd: FloatArray,
+    q: FloatArray,
+    *,
+    lower: FloatArray,
+    upper: FloatArray,
+    velocity_limit: FloatArray,
+    dt_s: float,
+    margin: float = 0.0,
+) -> FloatArray:
+    """Keep joint velocities within their limits and positions within their range.
+
+    The whole vector is scaled uniformly so the motion keeps its direction; then
+    each joint's velocity is clipped so one period cannot cross its position
+    limit (less ``margin``).
+
+    Args:
+        qd: proposed joint velocities ``(n,)`` [rad/s or m/s].
+        q: current positions ``(n,)``.
+        lower: lower position limits ``(n,)``.
+        upper: upper position limits ``(n,)``.
+        velocity_limit: absolute velocity limits ``(n,)``, positive.
+        dt_s: control period [s].
+        margin: distance kept from each position limit.
+
+    Returns:
+        The limited velocities ``(n,)``.
+    """
+    qd = np.asarray(qd, dtype=np.float64)
+    ratio = np.max(np.abs(qd) / velocity_limit) if qd.size else 0.0
+    if ratio > 1.0:
+        qd = qd / ratio
+    q_next_max = (upper - margin - q) / dt_s
+    q_next_min = (lower + margin - q) / dt_s
+    return np.clip(qd, np.minimum(q_next_min, 0.0), np.maximum(q_next_max, 0.0))
+
+
+def capability(sigma_min: float, sigma_low: float, sigma_high: float) -> float:
+    r"""The arm's capability coefficient :math:`m_{cap}`, eq. (3), clamped to [0, 1].
+
+    Args:
+        sigma_min: smallest singular value of the arm Jacobian.
+        sigma_low: :math:`\sigma_l`, below which the arm stops and the base moves.
+        sigma_high: :math:`\sigma_h`, above which the base stays still.
+
+    Returns:
+        :math:`m_{cap} \in [0, 1]`.
+
+    Raises:
+        ValueError: ``sigma_high <= sigma_low``.
+    """
+    if sigma_high <= sigma_low:
+        raise ValueError(f"need sigma_high > sigma_low, got {sigma_high}, {sigma_low}")
+    value = (sigma_min - sigma_low) / (sigma_high - sigma_low)
+    return float(min(1.0, max(0.0, value)))
+
+
+def split_velocity(velocity: FloatArray, m_cap: float) -> tuple[FloatArray, FloatArray]:
+    """Share a desired end-effector velocity between arm and base, eqs. (4)-(5).
+
+    Only the horizontal (x, y) components are shared; z always stays with the arm
+    (the base cannot move vertically), as in the original implementation.
+
+    Args:
+        velocity: desired linear end-effector velocity in the world frame ``(3,)``.
+        m_cap: capability coefficient in [0, 1].
+
+    Returns:
+        ``(v_arm, v_base)``: the arm's share ``(3,)`` and the base's share ``(3,)``
+        (its z is 0); they sum to ``velocity``.
+    """
+    v = np.asarray(velocity, dtype=np.float64)
+    v_base = np.zeros(3)
+    v_base[:2] = (1.0 - m_cap) * v[:2]
+    return v - v_base, v_base
