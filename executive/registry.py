@@ -1,0 +1,116 @@
+"""Skill name -> skill class: how a tree file's ``skill:`` finds its behaviour."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterator, Mapping
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any
+
+from executive.errors import DuplicateSkillError, TreeValueError, UnknownSkillError
+from skills.skill import Skill
+
+__all__ = ("SKILL_NAME_PATTERN", "SkillRegistry", "default_registry")
+
+#: What a registered skill name looks like (snake case, as in tree files).
+SKILL_NAME_PATTERN = r"[a-z][a-z0-9_]*"
+
+SkillClass = type[Skill[Any]]
+
+
+class SkillRegistry:
+    """An immutable mapping from skill names to :class:`skills.skill.Skill` classes.
+
+    Build one from a mapping, or extend one with :meth:`with_skills`; there is no
+    module-level registry to mutate.
+
+    Args:
+        skills: name -> class.
+
+    Raises:
+        TreeValueError: a name is not snake case.
+        TypeError: a value is not a ``Skill`` subclass.
+    """
+
+    def __init__(self, skills: Mapping[str, SkillClass] | None = None) -> None:
+        checked: dict[str, SkillClass] = {}
+        for name, cls in (skills or {}).items():
+            if re.fullmatch(SKILL_NAME_PATTERN, name) is None:
+                raise TreeValueError(
+                    f"invalid skill name {name!r}",
+                    name=name,
+                    fix="Register skills under snake-case names",
+                )
+            if not (isinstance(cls, type) and issubclass(cls, Skill)):
+                raise TypeError(f"skill {name!r} is not a Skill subclass: {cls!r}")
+            checked[name] = cls
+        self._skills: Mapping[str, SkillClass] = MappingProxyType(checked)
+
+    def with_skills(self, skills: Mapping[str, SkillClass]) -> SkillRegistry:
+        """Return a new registry with ``skills`` added.
+
+        Args:
+            skills: name -> class, none of them registered yet.
+
+        Returns:
+            The extended registry; ``self`` is unchanged.
+
+        Raises:
+            DuplicateSkillError: a name is already registered.
+        """
+        for name in skills:
+            if name in self._skills:
+                raise DuplicateSkillError(name)
+        return SkillRegistry({**self._skills, **skills})
+
+    def get(
+        self, name: str, *, source: str | Path | None = None, line: int | None = None
+    ) -> SkillClass:
+        """Look up a skill class.
+
+        Args:
+            name: the skill name.
+            source: the tree file the name came from, for the error.
+            line: its line.
+
+        Returns:
+            The class.
+
+        Raises:
+            UnknownSkillError: ``name`` is not registered; lists the names that are.
+        """
+        try:
+            return self._skills[name]
+        except KeyError:
+            raise UnknownSkillError(
+                name, self.names(), source=source, line=line
+            ) from None
+
+    def names(self) -> tuple[str, ...]:
+        """Return the registered names, sorted."""
+        return tuple(sorted(self._skills))
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._skills
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.names())
+
+    def __len__(self) -> int:
+        return len(self._skills)
+
+    def __repr__(self) -> str:
+        return f"SkillRegistry({', '.join(self.names())})"
+
+
+def default_registry() -> SkillRegistry:
+    """Return the registry of every skill Lucy ships.
+
+    The robot skills (detect, align, pregrasp, grasp, place, retreat, and the
+    conditions) are added here as they land in ``skills/``.
+
+    Returns:
+        A new registry (currently empty).
+    """
+    return SkillRegistry({})

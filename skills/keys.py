@@ -1,0 +1,35 @@
+"""Blackboard key names shared by skills, and the rule every key name follows.
+
+Skills exchange data only through declared blackboard keys (STYLE principle 8).
+Each skill declares its ports (``Skill.INPUTS`` / ``Skill.OUTPUTS``) with a default
+key from this module; a task tree may map a port to another name with ``in:`` /
+``out:`` (``docs/trees.md``).
+
+Key names are lower-case snake case, optionally in ``/``-separated namespaces
+(``target_pose``, ``mug/pose``); they are stored on the py_trees blackboard under an
+absolute name with a leading ``/``.
+"""
+
+from __future__ import annotations
+
+import re
+
+__all__ = ("KEY_PATTERN", "TARGET_POSE", "is_valid_key")
+
+#: What a blackboard key name looks like.
+KEY_PATTERN = re.compile(r"[a-z][a-z0-9_]*(/[a-z][a-z0-9_]*)*")
+
+#: The detected pose of the object to manipulate (written by detection).
+TARGET_POSE = "target_pose"
+
+
+def is_valid_key(name: str) -> bool:
+    """Return whether ``name`` is a valid blackboard key name.
+
+    Args:
+        name: candidate key, without the leading ``/``.
+
+    Returns:
+        ``True`` when it matches :data:`KEY_PATTERN`.
+    """
+    return KEY_PATTERN.fullmatch(name) is not None
