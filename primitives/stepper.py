@@ -1,0 +1,332 @@
+r"""DMPStepper: a DMP advanced one control step at a time, for a controller.
+
+It satisfies ``world.motion.MotionSource`` structurally (``primitives`` does not
+import ``world``): ``begin``, ``set_goal``, ``step``, ``n_dims``, ``phase``,
+``finished``.
+
+Phase stopping (Ijspeert et al. 2013, section 3.3): while the executed position
+:math:`\tilde y` lags the planned :math:`y`, the phase slows,
+
+.. math::
+
+    \tau \dot x = -\frac{\alpha_x x}{1 + \alpha_{px} \lVert \tilde y - y \rVert^2},
+
+so the forcing term waits for the robot and the plan does not run away. Each step
+uses the exact discretisation of :mod:`primitives._hold` with the lag held over the
+step, so with no lag (or ``executed=None``) and no coupling the stepper reproduces
+:meth:`primitives.dmp.DMP.rollout` at the same ``dt`` to rounding.
+
+A coupling term adds an acceleration :math:`c(y, \dot y, x)` (e.g. repulsion from
+an obstacle, Park et al. 2008), held constant over a step.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Protocol
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from primitives._hold import Discretisation, discretise
+from primitives.errors import InvalidArgumentError, MotionNotStartedError
+
+if TYPE_CHECKING:
+    from primitives.dmp import DMP
+
+__all__ = ("DEFAULT_PHASE_STOP_GAIN", "CouplingTerm", "DMPStepper")
+
+#: :math:`\alpha_{px}` in [1/m^2]: a lag of 3.2 cm halves the phase speed, 10 cm
+#: slows it elevenfold (the server's tracking error is a few millimetres).
+DEFAULT_PHASE_STOP_GAIN: float = 1000.0
+
+# "Nominal duration elapsed" test: relative slack on the end phase, for the
+# rounding of a product of per-step decays.
+_PHASE_END_SLACK = 1e-9
+
+# Below this normaliser the Gaussians are rescaled before they are summed.
+_UNDERFLOW = 1e-200
+
+
+class CouplingTerm(Protocol):
+    """An external acceleration added to the transformation system."""
+
+    def __call__(
+        self, y: NDArray[np.float64], yd: NDArray[np.float64], phase: float
+    ) -> ArrayLike:
+        """Return the coupling acceleration ``(n_dims,)`` in [unit/s^2].
+
+        Args:
+            y: planned position ``(n_dims,)`` at the start of the step.
+            yd: planned velocity ``(n_dims,)``.
+            phase: the phase in (0, 1].
+        """
+        ...
+
+
+class DMPStepper:
+    r"""Online execution of a :class:`primitives.dmp.DMP` (stateful).
+
+    Args:
+        dmp: the primitive.
+        coupling: an optional coupling acceleration, called once per step.
+        phase_stop_gain: :math:`\alpha_{px}` in [1/unit^2], >= 0 (0 disables
+            phase stopping).
+
+    Raises:
+        InvalidArgumentError: a negative or non-finite gain.
+    """
+
+    def __init__(
+        self,
+        dmp: DMP,
+        *,
+        coupling: CouplingTerm | None = None,
+        phase_stop_gain: float = DEFAULT_PHASE_STOP_GAIN,
+    ) -> None:
+        if not (math.isfinite(phase_stop_gain) and phase_stop_gain >= 0.0):
+            raise InvalidArgumentError(
+                f"phase_stop_gain must be finite and >= 0, got {phase_stop_gain}"
+            )
+        self._dmp = dmp
+        self._coupling = coupling
+        self._gain = float(phase_stop_gain)
+        self._n = dmp.n_dims
+        self._k = dmp.stiffness
+        self._d = dmp.alpha_y
+        self._alpha_x = dmp.alpha_x
+        self._hoffmann = dmp.formulation == "hoffmann"
+        self._centres = dmp.basis.centres
+        self._widths = dmp.basis.widths
+        self._minus_two_widths = -2.0 * dmp.basis.widths
+        self._x_point = 1.0
+        self._end_phase = math.exp(-dmp.alpha_x) * (1.0 + _PHASE_END_SLACK)
+        # [W^T | 1]: one product gives the weighted sums and the normaliser.
+        self._weights_aug = np.ascontiguousarray(
+            np.concatenate([dmp.weights.T, np.ones((dmp.n_basis, 1))], axis=1)
+        )
+        self._pair = np.empty((2, dmp.n_basis))
+        self._started = False
+        self._tau = dmp.duration_s
+        self._x = 1.0
+        self._y0 = dmp.start.copy()
+        self._g = dmp.goal.copy()
+        self._rows = np.zeros((6, self._n))
+        self._s = np.zeros(self._n)
+        self._ds = np.zeros(self._n)
+        self._a = np.zeros(self._n)
+        self._b = np.zeros(self._n)
+        self._disc: Discretisation | None = None
+        self._matrix = np.zeros((2, 6))
+        self._hold_sum = np.zeros(2)
+        self._constant = np.zeros((2, self._n))
+
+    # ------------------------------------------------------------ MotionSource
+    @property
+    def n_dims(self) -> int:
+        """Number of dimensions stepped."""
+        return self._n
+
+    @property
+    def phase(self) -> float:
+        """The phase in (0, 1]: 1 at :meth:`begin`, decaying towards 0."""
+        return self._x
+
+    @property
+    def finished(self) -> bool:
+        """Whether the nominal duration has elapsed in phase time."""
+        return self._started and self._x <= self._end_phase
+
+    def begin(
+        self, start: NDArray[np.float64], goal: NDArray[np.float64], duration_s: float
+    ) -> None:
+        r"""(Re)start at rest at ``start`` towards ``goal`` over ``duration_s``.
+
+        Args:
+            start: start position ``(n_dims,)``.
+            goal: goal position ``(n_dims,)``.
+            duration_s: :math:`\tau` in [s], > 0.
+
+        Raises:
+            InvalidArgumentError: wrong shapes, non-finite values, bad duration.
+        """
+        duration = float(duration_s)
+        if not (math.isfinite(duration) and duration > 0.0):
+            raise InvalidArgumentError(f"duration_s must be > 0, got {duration_s}")
+        self._y0 = self._vector(start, "start").copy()
+        self._g = self._vector(goal, "goal").copy()
+        self._tau = duration
+        self._x = 1.0
+        self._rows[:] = 0.0
+        self._rows[0] = self._y0
+        self._disc = None
+        self._point(1.0)
+        self._rows[2] = self._a
+        self._started = True
+
+    def set_goal(self, goal: NDArray[np.float64]) -> None:
+        """Move the goal mid-motion; position and velocity stay continuous.
+
+        Raises:
+            MotionNotStartedError: before :meth:`begin`.
+            InvalidArgumentError: wrong shape or non-finite values.
+        """
+        self._require_started()
+        self._g = self._vector(goal, "goal").copy()
+        self._refresh_inputs()
+        self._rows[2] = self._a
+        if self._disc is not None:
+            self._constant = np.multiply.outer(self._hold_sum, self._k * self._g)
+
+    def step(
+        self, dt_s: float, executed: NDArray[np.float64] | None = None
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Advance by ``dt_s`` and return the planned position and velocity.
+
+        Args:
+            dt_s: the step in [s], > 0.
+            executed: the position the robot reached ``(n_dims,)``; its distance
+                from the plan slows the phase. ``None``: no phase stopping.
+
+        Returns:
+            ``(position, velocity)``, new arrays of shape ``(n_dims,)``.
+
+        Raises:
+            MotionNotStartedError: before :meth:`begin`.
+            InvalidArgumentError: ``dt_s <= 0`` or ``executed`` of the wrong shape.
+        """
+        self._require_started()
+        if self._disc is None or self._disc.dt_s != dt_s:
+            self._set_step(dt_s)
+        rate = 1.0
+        if executed is not None and self._gain > 0.0:
+            lag = self._vector(executed, "executed") - self._rows[0]
+            rate = 1.0 / (1.0 + self._gain * float(lag @ lag))
+        x0 = self._x
+        decay = -self._alpha_x * rate / self._tau
+        x1 = x0 * math.exp(decay * dt_s)
+        rows = self._rows
+        if self._coupling is not None:
+            # Held over the step: enters like the constant part K g of the input.
+            accel = self._vector(self._coupling(rows[0], rows[1], x0), "coupling")
+            extra = np.multiply.outer(self._hold_sum, self._tau * self._tau * accel)
+        else:
+            extra = None
+        # rows: y, yd, a(x0), h * da/dt(x0), a(x1), h * da/dt(x1), where the
+        # input is w = K g + a and the K g part is folded into self._constant.
+        np.multiply(self._b, decay * x0 * dt_s, out=rows[3])
+        self._point(x1)
+        rows[4] = self._a
+        np.multiply(self._b, decay * x1 * dt_s, out=rows[5])
+        state = self._matrix @ rows
+        state += self._constant
+        if extra is not None:
+            state += extra
+        rows[0] = state[0]
+        rows[1] = state[1]
+        rows[2] = rows[4]
+        self._x = x1
+        return state[0], state[1]
+
+    # ------------------------------------------------------------------ extras
+    @property
+    def position(self) -> NDArray[np.float64]:
+        """Planned position ``(n_dims,)`` (a copy)."""
+        return np.array(self._rows[0], dtype=np.float64)
+
+    @property
+    def velocity(self) -> NDArray[np.float64]:
+        """Planned velocity ``(n_dims,)`` (a copy)."""
+        return np.array(self._rows[1], dtype=np.float64)
+
+    @property
+    def acceleration(self) -> NDArray[np.float64]:
+        """Planned acceleration ``(n_dims,)`` from the transformation system."""
+        y, yd = self._rows[0], self._rows[1]
+        w = self._k * self._g + self._a
+        if self._coupling is not None:
+            w = w + self._tau**2 * self._vector(
+                self._coupling(y, yd, self._x), "coupling"
+            )
+        return np.asarray((w - self._k * y - self._d * self._tau * yd) / self._tau**2)
+
+    @property
+    def goal(self) -> NDArray[np.float64]:
+        """The current goal ``(n_dims,)`` (a copy)."""
+        return self._g.copy()
+
+    @property
+    def duration_s(self) -> float:
+        r"""The nominal duration :math:`\tau` in [s] of the current motion."""
+        return self._tau
+
+    @property
+    def dims(self) -> tuple[str, ...]:
+        """The dimension names."""
+        return self._dmp.dims
+
+    def __repr__(self) -> str:
+        return (
+            f"DMPStepper(dims={self._dmp.dims}, phase={self._x:.3f}, "
+            f"started={self._started})"
+        )
+
+    # ----------------------------------------------------------------- helpers
+    def _require_started(self) -> None:
+        if not self._started:
+            raise MotionNotStartedError("call begin(start, goal, duration_s) first")
+
+    def _vector(self, value: ArrayLike, name: str) -> NDArray[np.float64]:
+        array = np.asarray(value, dtype=np.float64)
+        if array.shape != (self._n,) or not np.all(np.isfinite(array)):
+            raise InvalidArgumentError(
+                f"{name} must be {self._n} finite numbers, got shape {array.shape}"
+            )
+        return array
+
+    def _set_step(self, dt_s: float) -> None:
+        if not (math.isfinite(dt_s) and dt_s > 0.0):
+            raise InvalidArgumentError(f"dt_s must be finite and > 0, got {dt_s}")
+        disc = discretise(self._k, self._d, self._tau, float(dt_s))
+        self._disc = disc
+        self._matrix[:, :2] = disc.transition
+        self._matrix[:, 2:] = disc.gains.T
+        self._hold_sum = disc.gains[0] + disc.gains[2]
+        self._constant = np.multiply.outer(self._hold_sum, self._k * self._g)
+
+    def _point(self, x: float) -> None:
+        """Evaluate the shape at phase ``x`` and the input parts built from it."""
+        offset = x - self._centres
+        pair = self._pair
+        exponent = offset * offset
+        exponent *= -self._widths
+        np.exp(exponent, out=pair[0])
+        np.multiply(offset, pair[0], out=pair[1])
+        pair[1] *= self._minus_two_widths
+        both = pair @ self._weights_aug
+        if not both[0, -1] > _UNDERFLOW:
+            # Far past the last centre every Gaussian underflows: rescale them all
+            # by the largest (the normalised sums do not change).
+            np.exp(exponent - exponent.max(), out=pair[0])
+            np.multiply(offset, pair[0], out=pair[1])
+            pair[1] *= self._minus_two_widths
+            both = pair @ self._weights_aug
+        inverse = 1.0 / both[0, -1]
+        mean = both[0, :-1] * inverse
+        dmean = (both[1, :-1] - mean * both[1, -1]) * inverse
+        self._s = x * mean
+        self._ds = mean + x * dmean
+        self._x_point = x
+        self._refresh_inputs()
+
+    def _refresh_inputs(self) -> None:
+        """Recompute ``a`` and ``b = da/dx`` at the cached point (goal changed)."""
+        span = self._g - self._y0
+        x = self._x_point
+        if self._hoffmann:
+            k = self._k
+            self._a = k * (self._s - span * x)
+            self._b = k * (self._ds - span)
+        else:
+            self._a = self._s * span
+            self._b = self._ds * span
