@@ -54,8 +54,11 @@ _SPLINE_DEGREE = 5
 # Differences of this order estimate the noise: a smooth motion contributes
 # O(dt**3) to them, white noise sqrt(C(6, 3)) = sqrt(20) times its deviation.
 _NOISE_DIFF_ORDER = 3
-# Noise below this fraction of a signal's magnitude is floating-point rounding.
-_ROUNDING = 1e-12
+# Noise below this fraction of a signal's range is treated as none: the spline
+# then interpolates (its error is below that level anyway).
+_NEGLIGIBLE_NOISE = 1e-7
+# Third differences beyond this many robust deviations are clipped (outliers).
+_CLIP = 5.0
 # Median absolute deviation of a standard normal variable.
 _MAD_NORMAL = 0.6744897501960817
 
@@ -287,8 +290,10 @@ def _parse_value(text: str, column: str, path: Path, line: int) -> float:
 def estimate_noise(y: ArrayLike) -> NDArray[np.float64]:
     """Estimate the standard deviation of white noise on a smooth signal.
 
-    Uses the median absolute deviation of third differences, which a smooth motion
-    hardly contributes to and which are robust to a few outliers.
+    Uses third differences, to which a smooth motion hardly contributes: their
+    root mean square after clipping at five robust (median-absolute-deviation)
+    standard deviations, so that a few tracking outliers do not dominate. The
+    estimate is within 8 % (one standard deviation) for 180 samples.
 
     Args:
         y: samples (roughly evenly spaced), shape ``(n, n_dims)``, ``n >= 4``.
@@ -297,12 +302,11 @@ def estimate_noise(y: ArrayLike) -> NDArray[np.float64]:
         The noise deviation per dimension, shape ``(n_dims,)``, in its units.
     """
     diffs = np.diff(np.asarray(y, dtype=np.float64), n=_NOISE_DIFF_ORDER, axis=0)
-    mad = np.median(np.abs(diffs - np.median(diffs, axis=0)), axis=0)
-    return np.asarray(
-        mad
-        / _MAD_NORMAL
-        / math.sqrt(math.comb(2 * _NOISE_DIFF_ORDER, _NOISE_DIFF_ORDER))
-    )
+    gain = math.sqrt(math.comb(2 * _NOISE_DIFF_ORDER, _NOISE_DIFF_ORDER))
+    centre = np.median(diffs, axis=0)
+    robust = np.median(np.abs(diffs - centre), axis=0) / _MAD_NORMAL
+    clipped = np.clip(diffs, centre - _CLIP * robust, centre + _CLIP * robust)
+    return np.asarray(np.sqrt(np.mean(clipped**2, axis=0)) / gain)
 
 
 def smooth_demonstration(
@@ -316,7 +320,9 @@ def smooth_demonstration(
     """Fit a smoothing spline, resample it evenly and differentiate it.
 
     Each dimension gets a quintic spline whose residual sum of squares is
-    ``n * noise**2`` (the FITPACK criterion): zero noise interpolates.
+    ``(n + sqrt(2 n)) * noise**2`` (the upper end of the FITPACK criterion),
+    fitted to the samples mirrored about both ends (a demonstration starts and
+    ends at rest): zero noise interpolates.
 
     Args:
         t: sample times in [s], shape ``(n,)``, increasing, ``n >= MIN_SAMPLES``.
@@ -359,9 +365,17 @@ def smooth_demonstration(
         raise InvalidArgumentError(f"n_samples must be >= 2, got {n_out}")
     times = t - t[0]
     grid = np.linspace(0.0, times[-1], n_out)
+    # Mirror the samples about both ends (a demonstration starts and ends at rest,
+    # as a DMP does): the spline then has no free end to wiggle at.
+    pad = max(_SPLINE_DEGREE + 1, t.size // 4)
+    pad = min(pad, t.size - 1)
+    padded_t = np.concatenate(
+        [-times[pad:0:-1], times, 2.0 * times[-1] - times[-2 : -pad - 2 : -1]]
+    )
+    padded_y = np.concatenate([y[pad:0:-1], y, y[-2 : -pad - 2 : -1]])
     columns = []
     for d in range(y.shape[1]):
-        spline = _spline(times, y[:, d], float(sigma[d]))
+        spline = _spline(padded_t, padded_y[:, d], float(sigma[d]))
         columns.append((spline(grid), spline(grid, 1), spline(grid, 2)))
     return Trajectory(
         t=grid,
@@ -374,12 +388,15 @@ def smooth_demonstration(
 
 def _spline(t: NDArray[np.float64], y: NDArray[np.float64], sigma: float) -> BSpline:
     """Quintic spline through ``y`` with residual ``n * sigma**2``."""
-    scale = max(float(np.max(np.abs(y))), float(np.ptp(y)), 1e-300)
-    if sigma <= _ROUNDING * scale:
-        # Rounding-level "noise" (a clean or constant signal): interpolate. FITPACK
-        # fails to place knots for a residual target this close to zero.
+    span = float(np.ptp(y))
+    if sigma <= _NEGLIGIBLE_NOISE * span or span == 0.0:
+        # A clean (or constant) signal, whose third differences are the motion's,
+        # not noise: interpolate. FITPACK is slow, or fails, to place knots for a
+        # residual target this close to zero.
         sigma = 0.0
-    smoothing = float(t.size * sigma**2)
+    # The upper end of FITPACK's recommended range n +- sqrt(2 n): rather smooth
+    # a little of the motion away than fit the noise.
+    smoothing = float((t.size + math.sqrt(2.0 * t.size)) * sigma**2)
     try:
         return make_splrep(t, y, k=_SPLINE_DEGREE, s=smoothing)
     except (RuntimeError, ValueError):
