@@ -438,15 +438,16 @@ class _Loader:
         data = substitute_deep(
             settings_raw, scope.args, source=scope.source, line=where.line
         )
-        try:
-            settings = parse_spec(
-                _SETTINGS[kind],
-                data,
-                source=scope.source,
-                what=f"{kind.value} settings",
-            )
-        except ConfigError as exc:
-            raise _rewrap(exc, TreeValueError, kind.value) from exc
+        what = f"{kind.value} settings"
+        settings = _parse_fields(
+            _SETTINGS[kind],
+            data,
+            error=TreeValueError,
+            name=kind.value,
+            what=what,
+            scope=scope,
+            line=where.line,
+        )
         name = _name(
             _sub(raw.get("name"), scope, raw, "name"),
             kind.value,
@@ -501,15 +502,16 @@ class _Loader:
         data = substitute_deep(
             params_raw, scope.args, source=scope.source, line=params_line
         )
-        try:
-            params = parse_spec(
-                cls.Params,
-                data,
-                source=scope.source,
-                what=f"params of skill {skill_name!r}",
-            )
-        except ConfigError as exc:
-            raise _rewrap(exc, SkillParamsError, skill_name) from exc
+        what = f"params of skill {skill_name!r}"
+        params = _parse_fields(
+            cls.Params,
+            data,
+            error=SkillParamsError,
+            name=skill_name,
+            what=what,
+            scope=scope,
+            line=params_line,
+        )
         inputs = self.ports(raw, "in", cls.INPUTS, skill_name, scope)
         outputs = self.ports(raw, "out", cls.OUTPUTS, skill_name, scope)
         return SkillSpec(
@@ -782,12 +784,51 @@ def _field_names(cls: type[Any]) -> tuple[str, ...]:
     return tuple(f.name for f in dataclasses.fields(cls))
 
 
-def _rewrap(exc: ConfigError, cls: type[TreeError], name: str) -> TreeError:
-    return cls(
-        exc.problem,
-        name=name,
-        source=exc.source,
-        line=exc.line,
-        choices=exc.choices,
-        fix=exc.fix,
-    )
+def _parse_fields(
+    cls: type[Any],
+    data: Mapping[str, Any],
+    *,
+    error: type[TreeError],
+    name: str,
+    what: str,
+    scope: _Scope,
+    line: int | None,
+) -> Any:
+    """Validate a params/settings mapping into ``cls``; errors list every field."""
+    fields = dataclasses.fields(cls)
+    allowed = tuple(f.name for f in fields)
+    for key in data:
+        if key not in allowed:
+            raise error(
+                f"unknown key {key!r} in {what}",
+                name=str(key),
+                source=scope.source,
+                line=line_of(data, (key,)) or line,
+                choices=allowed,
+                fix="Remove it or correct its spelling",
+            )
+    for field in fields:
+        required = (
+            field.default is dataclasses.MISSING
+            and field.default_factory is dataclasses.MISSING
+        )
+        if required and field.name not in data:
+            raise error(
+                f"missing required key {field.name!r} in {what}",
+                name=field.name,
+                source=scope.source,
+                line=line,
+                choices=allowed,
+                fix=f"Add {field.name}:",
+            )
+    try:
+        return parse_spec(cls, data, source=scope.source, what=what)
+    except ConfigError as exc:
+        raise error(
+            f"{what}: {exc.problem}",
+            name=name,
+            source=scope.source,
+            line=exc.line if exc.line is not None else line,
+            choices=exc.choices,
+            fix=exc.fix,
+        ) from exc

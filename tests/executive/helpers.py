@@ -1,0 +1,47 @@
+"""Load, build and run a YAML tree on a FakeSim in a few lines."""
+
+from __future__ import annotations
+
+import textwrap
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+import numpy as np
+
+from executive.builder import build_tree
+from executive.runner import Runner, RunObserver, RunResult, RunSettings, SimClock
+from executive.trees import load_tree
+from skills import SkillContext
+from tests.executive.fakes import FakeSim
+from tests.executive.stubs import STUBS
+
+
+def write_tree(folder: Path, text: str, name: str = "tree.yaml") -> Path:
+    path = folder / name
+    path.write_text(textwrap.dedent(text).lstrip("\n"))
+    return path
+
+
+def run_tree(
+    path: Path,
+    *,
+    budget_s: float = 10.0,
+    tick_rate_hz: float = 10.0,
+    seed: int = 0,
+    observers: Sequence[RunObserver] = (),
+    blackboard: Mapping[str, object] | None = None,
+    sim: FakeSim | None = None,
+) -> RunResult:
+    spec = load_tree(path, registry=STUBS, provided_keys=tuple(blackboard or ()))
+    root = build_tree(spec, STUBS)
+    sim = sim if sim is not None else FakeSim()
+    context = SkillContext(clock=SimClock(sim), rng=np.random.default_rng(seed))
+    runner = Runner(
+        root,
+        sim=sim,
+        context=context,
+        settings=RunSettings(budget_s=budget_s, tick_rate_hz=tick_rate_hz),
+        observers=observers,
+        blackboard=blackboard,
+    )
+    return runner.run()
