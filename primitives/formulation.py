@@ -42,6 +42,9 @@ Formulation = Literal["ijspeert", "hoffmann"]
 #: All formulation names, for messages and command-line choices.
 FORMULATIONS: tuple[str, ...] = get_args(Formulation)
 
+# |g - y0| below this fraction of a dimension's extent is rounding, i.e. zero.
+_ZERO_SPAN = 1e-12
+
 
 def forcing_input(
     formulation: Formulation,
@@ -95,11 +98,14 @@ def shape_target(
 
     Returns:
         The target :math:`s(x)`, shape ``(n, n_dims)``. For "ijspeert", dimensions
-        with :math:`g = y_0` exactly get a zero target (eq. 6 cannot carry a shape
-        there).
+        with :math:`g = y_0` (to rounding) get a zero target: eq. 6 cannot carry a
+        shape there. A small but real span is divided by, as the paper did.
     """
     span = goal - start
     if formulation == "ijspeert":
-        safe = np.where(span == 0.0, 1.0, span)
-        return np.where(span == 0.0, 0.0, force / safe)
+        # A span at rounding level of the motion's range is a zero span.
+        extent = np.ptp(force, axis=0) / stiffness + np.abs(span)
+        zero = np.abs(span) <= _ZERO_SPAN * extent
+        safe = np.where(zero, 1.0, span)
+        return np.where(zero, 0.0, force / safe)
     return force / stiffness + span * x[:, None]

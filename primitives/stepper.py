@@ -11,7 +11,9 @@ Phase stopping (Ijspeert et al. 2013, section 3.3): while the executed position
 
     \tau \dot x = -\frac{\alpha_x x}{1 + \alpha_{px} \lVert \tilde y - y \rVert^2},
 
-so the forcing term waits for the robot and the plan does not run away. Each step
+so the forcing term waits for the robot. (Only the phase waits: the spring still
+draws the plan towards the goal, as in Ijspeert et al.'s equations without their
+extra coupling of the plan to the executed state.) Each step
 uses the exact discretisation of :mod:`primitives._hold` with the lag held over the
 step, so with no lag (or ``executed=None``) and no coupling the stepper reproduces
 :meth:`primitives.dmp.DMP.rollout` at the same ``dt`` to rounding.

@@ -1,0 +1,181 @@
+"""Online stepping: agreement with the rollout, the MotionSource contract, phase
+stopping, goal changes and coupling terms."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from primitives import DMP, DMPStepper, InvalidArgumentError, MotionNotStartedError
+from tests.primitives.conftest import smooth_demo
+from world.motion import MotionSource
+
+#: The issue's bound on stepping against the rollout at the same dt [units]
+#: (both use the same exact discretisation: ~1e-13 is measured).
+STEP_TOL = 1e-6
+#: Velocity jump allowed when the goal moves mid-motion [units/s]: position and
+#: velocity are states of the spring, so only the acceleration may jump.
+CONTINUITY_TOL = 1e-9
+#: How close the plan must come to a moved goal after four durations [units].
+GOAL_TOL = 1e-6
+
+
+@pytest.fixture(scope="module")
+def dmp() -> DMP:
+    demo = smooth_demo(n=400)
+    return DMP.learn(demo.t, demo.y, dims=("x", "y", "z", "roll", "pitch", "yaw"))
+
+
+@pytest.fixture(scope="module")
+def position(dmp: DMP) -> DMP:
+    return dmp.subset(("x", "y", "z"))
+
+
+def _run(stepper: DMPStepper, dt: float, n: int) -> np.ndarray:
+    return np.array([stepper.step(dt)[0] for _ in range(n)])
+
+
+def test_is_a_motion_source(position: DMP) -> None:
+    stepper = position.stepper()
+    assert isinstance(stepper, MotionSource)
+    assert stepper.n_dims == 3
+    assert stepper.phase == 1.0 and not stepper.finished
+
+
+@settings(max_examples=20, deadline=None)
+@given(
+    dt=st.sampled_from([0.004, 0.01, 0.02, 0.05]),
+    shift=st.lists(st.floats(-0.2, 0.2), min_size=3, max_size=3),
+    duration=st.floats(1.0, 6.0),
+)
+def test_stepping_agrees_with_rollout(
+    position: DMP, dt: float, shift: list[float], duration: float
+) -> None:
+    goal = position.goal + np.array(shift)
+    rollout = position.rollout(position.start, goal, duration=duration, dt=dt)
+    stepper = position.stepper()
+    stepper.begin(position.start, goal, duration)
+    planned = [stepper.step(dt) for _ in range(rollout.n_steps - 1)]
+    y = np.array([p[0] for p in planned])
+    yd = np.array([p[1] for p in planned])
+    assert np.max(np.abs(y - rollout.y[1:])) < STEP_TOL
+    assert np.max(np.abs(yd - rollout.yd[1:])) < STEP_TOL
+    # The rollout ends at the last sample at or before the duration.
+    stepper.step(dt)
+    assert stepper.finished
+
+
+def test_phase_decreases_monotonically_in_0_1(position: DMP) -> None:
+    stepper = position.stepper()
+    stepper.begin(position.start, position.goal, 2.0)
+    phases = [stepper.phase]
+    for _ in range(600):
+        stepper.step(0.01)
+        phases.append(stepper.phase)
+    assert np.all(np.diff(phases) < 0.0)
+    assert 0.0 < phases[-1] < 1.0
+
+
+def test_finished_after_the_nominal_duration(position: DMP) -> None:
+    stepper = position.stepper()
+    stepper.begin(position.start, position.goal, 1.0)
+    flags = []
+    for _ in range(150):
+        stepper.step(0.01)
+        flags.append(stepper.finished)
+    assert not any(flags[:99]) and all(flags[99:])
+
+
+def test_phase_stops_while_the_robot_lags(position: DMP) -> None:
+    free = position.stepper()
+    held = position.stepper()
+    for s in (free, held):
+        s.begin(position.start, position.goal, position.duration_s)
+    stuck = position.start.copy()  # the robot does not move at all
+    for _ in range(200):
+        free.step(0.01)
+        held.step(0.01, executed=stuck)
+    # After 2 s the free phase is at 0.16; the held one waited (0.33 measured).
+    assert held.phase > 2 * free.phase
+    assert not held.finished
+
+
+def test_phase_runs_freely_when_the_robot_follows(position: DMP) -> None:
+    stepper = position.stepper()
+    reference = position.stepper()
+    for s in (stepper, reference):
+        s.begin(position.start, position.goal, position.duration_s)
+    executed = position.start
+    for _ in range(100):
+        executed, _ = stepper.step(0.01, executed=executed)
+        reference.step(0.01)
+    assert stepper.phase == pytest.approx(reference.phase, abs=1e-4)
+
+
+def test_goal_change_keeps_the_motion_continuous(position: DMP) -> None:
+    stepper = position.stepper()
+    stepper.begin(position.start, position.goal, 3.0)
+    _run(stepper, 0.01, 100)
+    y_before, yd_before = stepper.position, stepper.velocity
+    new_goal = position.goal + np.array([0.05, -0.05, 0.02])
+    stepper.set_goal(new_goal)
+    assert np.array_equal(stepper.position, y_before)
+    assert np.max(np.abs(stepper.velocity - yd_before)) < CONTINUITY_TOL
+    y, _ = stepper.step(0.01)
+    # Only the acceleration jumps (by K * 0.05 m / tau^2 < 1 m/s^2): over 10 ms the
+    # plan leaves its old course by less than 0.1 mm.
+    assert np.max(np.abs(y - (y_before + 0.01 * yd_before))) < 1e-4
+    _run(stepper, 0.01, 1100)
+    assert np.max(np.abs(stepper.position - new_goal)) < GOAL_TOL
+    assert np.array_equal(stepper.goal, new_goal)
+
+
+def test_coupling_term_pushes_the_plan(position: DMP) -> None:
+    calls: list[float] = []
+
+    def push_up(y: np.ndarray, yd: np.ndarray, phase: float) -> np.ndarray:
+        calls.append(phase)
+        return np.array([0.0, 0.0, 0.5])
+
+    free = position.rollout(dt=0.01)
+    pushed = position.rollout(dt=0.01, coupling=push_up)
+    assert len(calls) > 0
+    assert np.all(pushed.y[1:, 2] > free.y[1:, 2])
+    assert np.allclose(pushed.y[:, :2], free.y[:, :2], atol=1e-12)
+
+    def zero(y: np.ndarray, yd: np.ndarray, phase: float) -> np.ndarray:
+        return np.zeros(3)
+
+    assert (
+        np.max(np.abs(position.rollout(dt=0.01, coupling=zero).y - free.y)) < STEP_TOL
+    )
+
+
+def test_restart_with_begin(position: DMP) -> None:
+    stepper = position.stepper()
+    stepper.begin(position.start, position.goal, 2.0)
+    first = _run(stepper, 0.01, 50)
+    stepper.begin(position.start, position.goal, 2.0)
+    assert stepper.phase == 1.0
+    assert np.array_equal(_run(stepper, 0.01, 50), first)
+
+
+def test_misuse_raises(position: DMP) -> None:
+    stepper = position.stepper()
+    with pytest.raises(MotionNotStartedError):
+        stepper.step(0.01)
+    with pytest.raises(MotionNotStartedError):
+        stepper.set_goal(position.goal)
+    with pytest.raises(InvalidArgumentError):
+        stepper.begin(np.zeros(2), position.goal, 1.0)
+    with pytest.raises(InvalidArgumentError):
+        stepper.begin(position.start, position.goal, 0.0)
+    stepper.begin(position.start, position.goal, 1.0)
+    with pytest.raises(InvalidArgumentError):
+        stepper.step(0.0)
+    with pytest.raises(InvalidArgumentError):
+        stepper.step(0.01, executed=np.zeros(6))
+    with pytest.raises(InvalidArgumentError):
+        position.stepper(phase_stop_gain=-1.0)
