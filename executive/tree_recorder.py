@@ -8,6 +8,7 @@ runner's observers: ``Runner(..., observers=[TreeRecorder(recording)])``.
 
 from __future__ import annotations
 
+import numpy as np
 import py_trees
 import rerun as rr
 from py_trees.common import Status
@@ -75,7 +76,7 @@ class TreeRecorder:
                 rr.StateConfiguration(
                     values=states,
                     labels=[s.lower() for s in states],
-                    colors=list(STATUS_COLORS.values()),
+                    colors=np.array(list(STATUS_COLORS.values()), dtype=np.uint32),
                 ),
                 static=True,
             )
