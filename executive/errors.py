@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
-from common.errors import ConfigError
+from common.errors import ConfigError, InputError
 
 __all__ = (
     "DuplicateSkillError",
@@ -17,6 +17,7 @@ __all__ = (
     "RecordingError",
     "RunnerError",
     "SkillParamsError",
+    "TickPeriodError",
     "TreeArgumentError",
     "TreeError",
     "TreeKeyError",
@@ -234,6 +235,25 @@ class LockstepError(RunnerError):
             f"sim time is {actual_s:.9f} s after advancing, expected "
             f"{expected_s:.9f} s; the tick period must be a whole number of the "
             "simulation's steps"
+        )
+
+
+class TickPeriodError(RunnerError, InputError):
+    """A tick period that is not a whole number of the simulation's steps.
+
+    Args:
+        tick_period_s: the tick period [s] (1 / tick rate).
+        timestep_s: the simulation's physics timestep [s].
+    """
+
+    def __init__(self, tick_period_s: float, timestep_s: float) -> None:
+        self.tick_period_s = tick_period_s
+        self.timestep_s = timestep_s
+        steps = tick_period_s / timestep_s
+        super().__init__(
+            f"tick period {tick_period_s:g} s is {steps:.4g} physics steps of "
+            f"{timestep_s:g} s; choose a tick rate whose period is a whole number of "
+            "steps"
         )
 
 

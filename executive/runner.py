@@ -21,7 +21,7 @@ from py_trees.common import Access, Status
 from pydantic import Field
 
 from common.yaml_spec import SPEC_CONFIG
-from executive.errors import LockstepError, RunnerError
+from executive.errors import LockstepError, RunnerError, TickPeriodError
 from executive.failures import find_failure, fresh_failures
 from skills.context import SkillContext
 from skills.failure import Failure, FailureReason, node_path
@@ -44,14 +44,24 @@ _TIME_EPS_S = 1e-9
 #: How far the sim may land from ``now + tick period`` after advancing [s]: float
 #: accumulation over one tick's steps is ~1e-13 s; a wrong step count is >= 1e-4 s.
 _LOCKSTEP_TOL_S = 1e-6
+#: Relative slack when checking that the tick period is whole physics steps:
+#: 1 / rate in floating point is off by ~1e-16 relative; a wrong rate by >= 1e-3.
+_PERIOD_RTOL = 1e-9
 
 
 class SimLike(Protocol):
     """What the runner needs of a simulation (``world.Sim`` provides it).
 
     ``advance`` must step whole physics steps and should reject a duration that is
-    not a whole number of them; the runner then checks the time it lands on.
+    not a whole number of them; the runner checks the tick period against
+    ``timestep_s`` before the first tick and the time it lands on after each
+    advance.
     """
+
+    @property
+    def timestep_s(self) -> float:
+        """Physics timestep [s]."""
+        ...
 
     @property
     def time_s(self) -> float:
@@ -282,6 +292,8 @@ class Runner:
             The result, also given to every observer's ``on_finish``.
 
         Raises:
+            TickPeriodError: the tick period is not whole physics steps (bad
+                input: an InputError).
             RunnerError: called twice, the context's clock does not read the sim's
                 time, or a node returned an invalid status.
             LockstepError: the sim did not advance by the tick period.
@@ -290,6 +302,7 @@ class Runner:
         if self._ran:
             raise RunnerError("a Runner runs once; build a new tree and Runner")
         self._ran = True
+        self._check_period()
         nodes = preorder(self._root)
         for node in nodes:
             node.setup(context=self._context)
@@ -387,6 +400,13 @@ class Runner:
                 f"while {running!r} was running"
             ),
         )
+
+    def _check_period(self) -> None:
+        period_s = self._settings.tick_period_s
+        timestep_s = self._sim.timestep_s
+        steps = round(period_s / timestep_s)
+        if steps < 1 or abs(steps * timestep_s - period_s) > _PERIOD_RTOL * period_s:
+            raise TickPeriodError(period_s, timestep_s)
 
     def _check_clock(self) -> float:
         sim_s = self._sim.time_s

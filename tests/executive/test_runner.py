@@ -10,8 +10,9 @@ import py_trees
 import pytest
 from py_trees.common import Status
 
+from common.errors import InputError
 from executive.builder import build_tree
-from executive.errors import LockstepError, RunnerError
+from executive.errors import LockstepError, RunnerError, TickPeriodError
 from executive.runner import (
     Runner,
     RunResult,
@@ -261,6 +262,14 @@ def test_lockstep_is_checked(tmp_path: Path) -> None:
     )
     with pytest.raises(LockstepError, match="whole number"):
         runner.run()
+
+
+def test_tick_period_must_be_whole_physics_steps(tmp_path: Path) -> None:
+    path = write_tree(tmp_path, WAIT)
+    with pytest.raises(TickPeriodError, match=r"16\.67 physics steps") as info:
+        run_tree(path, tick_rate_hz=30.0)  # 1/30 s over 2 ms steps
+    assert isinstance(info.value, InputError)
+    assert run_tree(path, tick_rate_hz=25.0).status == Status.SUCCESS
 
 
 def test_settings_validate() -> None:
