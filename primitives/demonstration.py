@@ -7,7 +7,7 @@ Comment lines start with ``#``; those of the form ``# key: value`` before the
 header are kept as metadata (``synthetic``, ``frame``, ``description``, ...).
 
 Derivatives are estimated from a quintic smoothing spline whose smoothing is set by
-the noise level, estimated from the data's third differences: a clean demonstration
+the noise level, estimated from the data's fifth differences: a clean demonstration
 is interpolated, a noisy one (a board tracked at ~30 Hz) is smoothed to its noise.
 """
 
@@ -52,8 +52,8 @@ MIN_SAMPLES: int = 10
 # Spline degree: quintic, so the acceleration is twice differentiable.
 _SPLINE_DEGREE = 5
 # Differences of this order estimate the noise: a smooth motion contributes
-# O(dt**3) to them, white noise sqrt(C(6, 3)) = sqrt(20) times its deviation.
-_NOISE_DIFF_ORDER = 3
+# O(dt**5) to them, white noise sqrt(C(10, 5)) = 15.9 times its deviation.
+_NOISE_DIFF_ORDER = 5
 # Noise below this fraction of a signal's range is treated as none: the spline
 # then interpolates (its error is below that level anyway).
 _NEGLIGIBLE_NOISE = 1e-7
@@ -290,13 +290,13 @@ def _parse_value(text: str, column: str, path: Path, line: int) -> float:
 def estimate_noise(y: ArrayLike) -> NDArray[np.float64]:
     """Estimate the standard deviation of white noise on a smooth signal.
 
-    Uses third differences, to which a smooth motion hardly contributes: their
+    Uses fifth differences, to which a smooth motion hardly contributes: their
     root mean square after clipping at five robust (median-absolute-deviation)
     standard deviations, so that a few tracking outliers do not dominate. The
-    estimate is within 8 % (one standard deviation) for 180 samples.
+    estimate is within 9 % (one standard deviation) for 180 samples.
 
     Args:
-        y: samples (roughly evenly spaced), shape ``(n, n_dims)``, ``n >= 4``.
+        y: samples (roughly evenly spaced), shape ``(n, n_dims)``, ``n >= 6``.
 
     Returns:
         The noise deviation per dimension, shape ``(n_dims,)``, in its units.
@@ -390,7 +390,7 @@ def _spline(t: NDArray[np.float64], y: NDArray[np.float64], sigma: float) -> BSp
     """Quintic spline through ``y`` with residual ``n * sigma**2``."""
     span = float(np.ptp(y))
     if sigma <= _NEGLIGIBLE_NOISE * span or span == 0.0:
-        # A clean (or constant) signal, whose third differences are the motion's,
+        # A clean (or constant) signal, whose fifth differences are the motion's,
         # not noise: interpolate. FITPACK is slow, or fails, to place knots for a
         # residual target this close to zero.
         sigma = 0.0
