@@ -6,14 +6,12 @@ import textwrap
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-import numpy as np
-
 from executive.builder import build_tree
 from executive.runner import Runner, RunObserver, RunResult, RunSettings, SimClock
 from executive.trees import load_tree
-from skills import SkillContext
 from tests.executive.fakes import FakeSim
 from tests.executive.stubs import STUBS
+from tests.skills.fakes import make_context
 
 
 def write_tree(folder: Path, text: str, name: str = "tree.yaml") -> Path:
@@ -35,7 +33,7 @@ def run_tree(
     spec = load_tree(path, registry=STUBS, provided_keys=tuple(blackboard or ()))
     root = build_tree(spec, STUBS)
     sim = sim if sim is not None else FakeSim()
-    context = SkillContext(clock=SimClock(sim), rng=np.random.default_rng(seed))
+    context = make_context(SimClock(sim), seed=seed)
     runner = Runner(
         root,
         sim=sim,

@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import numpy as np
 import py_trees
 import pytest
 from py_trees.common import Status
@@ -22,11 +21,11 @@ from executive.runner import (
     TickRecord,
 )
 from executive.trees import load_tree
-from skills import FailureReason, SkillContext
+from skills import FailureReason
 from tests.executive.fakes import FakeSim
 from tests.executive.helpers import run_tree, write_tree
 from tests.executive.stubs import STUBS
-from tests.skills.fakes import FakeClock
+from tests.skills.fakes import FakeClock, make_context
 from tests.skills.lifecycle import LifecycleTracker
 
 WAIT = """
@@ -89,7 +88,7 @@ def test_setup_on_every_node_before_the_first_tick(tmp_path: Path) -> None:
     root = build_tree(spec, STUBS)
     trackers = [LifecycleTracker(node) for node in root.iterate()]
     sim = FakeSim()
-    context = SkillContext(clock=SimClock(sim), rng=np.random.default_rng(0))
+    context = make_context(SimClock(sim), seed=0)
     Runner(root, sim=sim, context=context, settings=RunSettings(budget_s=5.0)).run()
     for tracker in trackers:
         assert tracker.calls[0].method == "setup"
@@ -118,7 +117,7 @@ def test_budget_exhaustion_is_a_timeout_and_leaves_the_robot_safe(
     move = root.children[0]
     tracker = LifecycleTracker(move)
     sim = FakeSim()
-    context = SkillContext(clock=SimClock(sim), rng=np.random.default_rng(0))
+    context = make_context(SimClock(sim), seed=0)
     result = Runner(
         root, sim=sim, context=context, settings=RunSettings(budget_s=1.0)
     ).run()
@@ -201,7 +200,7 @@ def test_blackboard_is_reset_between_runs_and_seeded(tmp_path: Path) -> None:
     spec = load_tree(writer, registry=STUBS)
     root = build_tree(spec, STUBS)
     sim = FakeSim()
-    context = SkillContext(clock=SimClock(sim), rng=np.random.default_rng(0))
+    context = make_context(SimClock(sim), seed=0)
 
     class Check:
         def on_start(self, start: RunStart) -> None:
@@ -225,7 +224,7 @@ def test_blackboard_is_reset_between_runs_and_seeded(tmp_path: Path) -> None:
 def test_misuse_is_reported(tmp_path: Path) -> None:
     spec = load_tree(write_tree(tmp_path, WAIT), registry=STUBS)
     sim = FakeSim()
-    wrong = SkillContext(clock=FakeClock(5.0), rng=np.random.default_rng(0))
+    wrong = make_context(FakeClock(5.0), seed=0)
     runner = Runner(
         build_tree(spec, STUBS),
         sim=sim,
@@ -234,7 +233,7 @@ def test_misuse_is_reported(tmp_path: Path) -> None:
     )
     with pytest.raises(RunnerError, match="clock=SimClock"):
         runner.run()
-    right = SkillContext(clock=SimClock(sim), rng=np.random.default_rng(0))
+    right = make_context(SimClock(sim), seed=0)
     runner = Runner(
         build_tree(spec, STUBS),
         sim=sim,
@@ -253,7 +252,7 @@ def test_lockstep_is_checked(tmp_path: Path) -> None:
 
     spec = load_tree(write_tree(tmp_path, WAIT), registry=STUBS)
     sim = Lagging()
-    context = SkillContext(clock=SimClock(sim), rng=np.random.default_rng(0))
+    context = make_context(SimClock(sim), seed=0)
     runner = Runner(
         build_tree(spec, STUBS),
         sim=sim,

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
 import pytest
 from py_trees.common import Status
 
@@ -17,9 +16,10 @@ from executive import (
     build_tree,
     load_tree,
 )
-from skills import FailureReason, SkillContext
+from skills import FailureReason
 from tests.executive.helpers import write_tree
 from tests.executive.stubs import STUBS
+from tests.skills.fakes import make_context
 from world.sim import Sim
 
 TREE = """
@@ -41,7 +41,7 @@ def sim() -> Sim:
 def _run(sim: Sim, path: Path, tick_rate_hz: float) -> RunResult:
     sim.reset(0)
     root = build_tree(load_tree(path, registry=STUBS), STUBS)
-    context = SkillContext(clock=SimClock(sim), rng=np.random.default_rng(0))
+    context = make_context(SimClock(sim), seed=0)
     settings = RunSettings(budget_s=2.0, tick_rate_hz=tick_rate_hz)
     return Runner(root, sim=sim, context=context, settings=settings).run()
 
