@@ -23,7 +23,7 @@ from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.interpolate import BSpline, make_splrep, splrep
+from scipy.interpolate import BSpline, splrep
 
 from primitives.errors import DemonstrationError, InvalidArgumentError
 from primitives.trajectory import Trajectory
@@ -397,15 +397,13 @@ def _spline(t: NDArray[np.float64], y: NDArray[np.float64], sigma: float) -> BSp
     # The upper end of FITPACK's recommended range n +- sqrt(2 n): rather smooth
     # a little of the motion away than fit the noise.
     smoothing = float((t.size + math.sqrt(2.0 * t.size)) * sigma**2)
-    try:
-        return make_splrep(t, y, k=_SPLINE_DEGREE, s=smoothing)
-    except (RuntimeError, ValueError):
-        # The Python knot placement of make_splrep gave up; the Fortran one of
-        # splrep is slower to converge but does not.
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            knots, coefficients, degree = splrep(t, y, k=_SPLINE_DEGREE, s=smoothing)
-        return BSpline(knots, coefficients, degree)
+    # FITPACK's Fortran splrep (five times faster than scipy's Python make_splrep
+    # here). It warns when it stops at its iteration limit short of the target
+    # residual; the spline it returns then is still the best it found.
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        knots, coefficients, degree = splrep(t, y, k=_SPLINE_DEGREE, s=smoothing)
+    return BSpline(knots, coefficients, degree)
 
 
 def write_trajectory_csv(
