@@ -210,3 +210,26 @@ def test_arrays_are_read_only(learned: DMP) -> None:
     rollout = learned.rollout()
     with pytest.raises(ValueError, match="read-only"):
         rollout.y[0, 0] = 1.0
+
+
+def test_paper_settings_are_available_and_coarser(demo: Demo) -> None:
+    """The authors' alpha_x = 1, width rule, 150 functions and LWR still work."""
+    from primitives import PAPER_ALPHA_X
+
+    paper = DMP.learn(
+        demo.t,
+        demo.y,
+        n_basis=150,
+        alpha_x=PAPER_ALPHA_X,
+        width_rule="paper",
+        learning=LearningOptions(regression="lwr", n_samples=100),
+    )
+    assert paper.alpha_x == 1.0 and paper.n_basis == 150
+    dt = float(demo.t[1] - demo.t[0])
+    error = _relative_rmse(paper.rollout(dt=dt).y, demo.y, demo.y).max()
+    # Per-basis regression over 100 resampled points: 3.6e-3 measured.
+    assert IMITATION_TOL < error < LWR_TOL
+    widths = DMP.learn(demo.t, demo.y, width_rule="paper")
+    widths_error = _relative_rmse(widths.rollout(dt=dt).y, demo.y, demo.y).max()
+    # The paper's widths with a phase ending at 0.01: 6.9e-4 measured.
+    assert widths_error > 10 * IMITATION_TOL
