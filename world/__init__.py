@@ -2,6 +2,17 @@
 
 Rendering defaults to the headless EGL backend (``MUJOCO_GL=egl``); set
 ``MUJOCO_GL`` before importing to choose another one.
+
+Typical use::
+
+    from world import HSR, Referee, Sim
+
+    sim = Sim.load("dining_table", "mug")  # build once
+    hsr = HSR(sim)  # robot-side interface (registers its drivers)
+    referee = Referee(sim)  # ground truth, for judging only
+    sim.reset(seed=3)  # per trial: place the object, settle, clock to 0
+    hsr.command_base_velocity(0.1, 0.0, 0.0)
+    sim.advance(1.0)
 """
 
 import os
@@ -11,6 +22,71 @@ import os
 os.environ.setdefault("MUJOCO_GL", "egl")
 os.environ.setdefault("PYOPENGL_PLATFORM", os.environ["MUJOCO_GL"])
 
-from world.errors import WorldError
+from world.errors import (
+    ControllerPeriodError,
+    PlacementError,
+    UnknownNameError,
+    WorldConfigError,
+    WorldError,
+)
+from world.hsr import HSR
+from world.kinematics import HSRKinematics
+from world.motion import MotionSource
+from world.names import (
+    ARM_JOINTS,
+    BASE_JOINTS,
+    CAMERA_NAME,
+    GRASP_SITE,
+    GRIPPER_JOINT,
+    HEAD_JOINTS,
+    HSRB_MJCF,
+    PALM_BODY,
+)
+from world.object_spec import ObjectSpec, available_objects, load_object_spec
+from world.placement import ObjectPlacement
+from world.readings import BasePose, FingerContactForces, JointState, RGBDFrame, Wrench
+from world.referee import Referee
+from world.robot_spec import RobotSpec, available_robots, load_robot_spec
+from world.scene import Scene, build_scene
+from world.scene_spec import SceneSpec, available_scenes, load_scene_spec
+from world.sim import Controller, ResetInfo, Sim
 
-__all__ = ("WorldError",)
+__all__ = (
+    "ARM_JOINTS",
+    "BASE_JOINTS",
+    "CAMERA_NAME",
+    "GRASP_SITE",
+    "GRIPPER_JOINT",
+    "HEAD_JOINTS",
+    "HSR",
+    "HSRB_MJCF",
+    "PALM_BODY",
+    "BasePose",
+    "Controller",
+    "ControllerPeriodError",
+    "FingerContactForces",
+    "HSRKinematics",
+    "JointState",
+    "MotionSource",
+    "ObjectPlacement",
+    "ObjectSpec",
+    "PlacementError",
+    "RGBDFrame",
+    "Referee",
+    "ResetInfo",
+    "RobotSpec",
+    "Scene",
+    "SceneSpec",
+    "Sim",
+    "UnknownNameError",
+    "WorldConfigError",
+    "WorldError",
+    "Wrench",
+    "available_objects",
+    "available_robots",
+    "available_scenes",
+    "build_scene",
+    "load_object_spec",
+    "load_robot_spec",
+    "load_scene_spec",
+)

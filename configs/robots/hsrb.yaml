@@ -1,0 +1,49 @@
+# Toyota HSR-B: how the simulated drivers behave, and named joint configurations.
+# The robot itself (links, joints, position limits, masses) is world/assets/hsrb/hsrb.xml.
+# Facts: shared/hsr/hsrb_kinematics.yaml (keys in brackets). Servo gains are ours,
+# chosen for a critically damped ~40 rad/s (base) to ~80 rad/s (wrist) servo on the
+# link inertias; see docs/world.md.
+name: hsrb
+driver_period_s: 0.01            # real controller_manager rate 100 Hz [BRINGUP]
+
+# Per servo: max_velocity [m/s | rad/s], max_acceleration (of position commands)
+# [m/s^2 | rad/s^2], kp [N/m | N m/rad], kv [N s/m | N m s/rad], max_effort [N | N m].
+# Arm and head speed/acceleration: the real planner's time-optimal filter [MANIP].
+servos:
+  odom_x: {max_velocity: 0.2, max_acceleration: 0.2, kp: 50000.0, kv: 2600.0, max_effort: 500.0}   # 0.2 m/s [MOVEIT]
+  odom_y: {max_velocity: 0.2, max_acceleration: 0.2, kp: 50000.0, kv: 2600.0, max_effort: 500.0}
+  odom_t: {max_velocity: 1.0, max_acceleration: 1.5, kp: 1600.0, kv: 80.0, max_effort: 100.0}     # 1.0 rad/s [MOVEIT]
+  arm_lift_joint: {max_velocity: 0.15, max_acceleration: 0.15, kp: 20000.0, kv: 700.0, max_effort: 300.0}
+  arm_flex_joint: {max_velocity: 1.0, max_acceleration: 1.0, kp: 1000.0, kv: 37.0, max_effort: 100.0}
+  arm_roll_joint: {max_velocity: 1.0, max_acceleration: 1.0, kp: 200.0, kv: 5.0, max_effort: 100.0}
+  wrist_flex_joint: {max_velocity: 1.0, max_acceleration: 1.0, kp: 200.0, kv: 5.0, max_effort: 100.0}
+  wrist_roll_joint: {max_velocity: 1.0, max_acceleration: 1.0, kp: 100.0, kv: 2.2, max_effort: 100.0}
+  head_pan_joint: {max_velocity: 1.0, max_acceleration: 1.0, kp: 100.0, kv: 4.0, max_effort: 100.0}
+  head_tilt_joint: {max_velocity: 1.0, max_acceleration: 1.0, kp: 100.0, kv: 4.0, max_effort: 100.0}
+
+base:                             # base-frame velocity command limits
+  max_linear_speed_mps: 0.2       # [MOVEIT] odom_x/odom_y max_velocity
+  max_angular_speed_radps: 1.0    # [MOVEIT] odom_t max_velocity
+  max_linear_acceleration_mps2: 0.2     # wheel 5.0 rad/s^2 x radius 0.04 m [MANIP]
+  max_angular_acceleration_radps2: 1.5  # 2 x 0.2 m/s^2 / tread 0.266 m [MANIP]
+
+gripper:
+  kp_Nm_per_rad: 20.0
+  kv_Nms_per_rad: 0.3             # damping ratio ~0.6 on the finger inertia; effort-mode closing 1-4 rad/s
+  max_torque_Nm: 8.0              # Gazebo hrh gripper plugin max_torque [HSRB_DESC]
+  max_velocity_radps: 3.0         # hand_motor_joint controller limit [MANIP]
+  default_effort_N: 10.0          # per finger; estimate (real maximum not published)
+
+camera:                           # head Xtion in simulation [ROS2DOC, HSRB_DESC]
+  width_px: 640
+  height_px: 480
+  focal_px: 554.3827
+  depth_range_m: [0.1, 9.2]       # clip near 0.1, point-cloud cutoff max 9.2
+
+configurations:                   # [m] for arm_lift_joint, [rad] otherwise
+  neutral: {arm_lift_joint: 0.0, arm_flex_joint: 0.0, arm_roll_joint: 0.0, wrist_flex_joint: -1.57, wrist_roll_joint: 0.0}   # [MOVEIT]
+  go: {arm_lift_joint: 0.0, arm_flex_joint: 0.0, arm_roll_joint: -1.57, wrist_flex_joint: -1.57, wrist_roll_joint: 0.0}      # [MOVEIT]
+  folded: {arm_lift_joint: 0.0, arm_flex_joint: 0.0, arm_roll_joint: -1.57, wrist_flex_joint: -1.57, wrist_roll_joint: 0.0}
+  pregrasp_dining_table: {arm_lift_joint: 0.11, arm_flex_joint: -0.4, arm_roll_joint: 0.0, wrist_flex_joint: -1.17, wrist_roll_joint: 0.0}
+  pregrasp_coffee_table: {arm_lift_joint: 0.05, arm_flex_joint: -1.4, arm_roll_joint: 0.0, wrist_flex_joint: -0.17, wrist_roll_joint: 0.0}
+  head_neutral: {head_pan_joint: 0.0, head_tilt_joint: 0.0}

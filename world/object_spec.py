@@ -1,0 +1,299 @@
+"""Object files (``configs/objects/<name>.yaml``) as frozen specs.
+
+An object is one rigid body: a shape made of primitive parts, a mass, a surface
+friction and a colour. The shapes that matter for grasping are kept: a mug has its
+handle, a bowl and cups are open shells, duct tape is a ring. Shapes are described in
+the object's own frame: z up as it stands on a table, origin on the vertical axis at
+the bottom.
+
+Write exactly one of ``box``, ``cylinder``, ``sphere``, ``tube``, ``cup``, ``mug``,
+``bowl`` under ``shape``; ``extra_parts`` adds primitives to it (the e-stop's button).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Literal
+
+from common import SPEC_CONFIG, configs_dir, load_yaml, parse_spec
+from world.errors import UnknownNameError
+
+__all__ = (
+    "BoxShape",
+    "CupShape",
+    "CylinderShape",
+    "MugShape",
+    "ObjectPlacementSpec",
+    "ObjectSpec",
+    "PartSpec",
+    "ShapeSpec",
+    "SphereShape",
+    "TubeShape",
+    "available_objects",
+    "load_object_spec",
+)
+
+
+def _positive(owner: object, *names: str) -> None:
+    for name in names:
+        if getattr(owner, name) <= 0.0:
+            raise ValueError(f"{name} must be positive")
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class BoxShape:
+    """A box. Attributes: size_m: full extents (x, y, z) [m]."""
+
+    __pydantic_config__ = SPEC_CONFIG
+    size_m: tuple[float, float, float]
+
+    def __post_init__(self) -> None:
+        if min(self.size_m) <= 0.0:
+            raise ValueError("size_m must be positive")
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class CylinderShape:
+    """A solid cylinder, axis vertical. Attributes: diameter_m, height_m [m]."""
+
+    __pydantic_config__ = SPEC_CONFIG
+    diameter_m: float
+    height_m: float
+
+    def __post_init__(self) -> None:
+        _positive(self, "diameter_m", "height_m")
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class SphereShape:
+    """A solid sphere. Attributes: diameter_m [m]."""
+
+    __pydantic_config__ = SPEC_CONFIG
+    diameter_m: float
+
+    def __post_init__(self) -> None:
+        _positive(self, "diameter_m")
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class TubeShape:
+    """A ring (hollow cylinder) lying flat, made of ``segments`` wall boxes.
+
+    Attributes:
+        outer_diameter_m, inner_diameter_m, height_m: [m].
+        segments: number of wall boxes around the ring.
+    """
+
+    __pydantic_config__ = SPEC_CONFIG
+    outer_diameter_m: float
+    inner_diameter_m: float
+    height_m: float
+    segments: int = 12
+
+    def __post_init__(self) -> None:
+        _positive(self, "outer_diameter_m", "inner_diameter_m", "height_m")
+        if self.inner_diameter_m >= self.outer_diameter_m:
+            raise ValueError("inner_diameter_m must be below outer_diameter_m")
+        if self.segments < 6:
+            raise ValueError("segments must be at least 6")
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class CupShape:
+    """An open, thin-walled shell with a floor: a cup or a bowl.
+
+    The wall is a truncated cone from ``base_diameter_m`` (bottom) to
+    ``rim_diameter_m`` (top), made of ``segments`` boxes.
+
+    Attributes:
+        rim_diameter_m, base_diameter_m, height_m: outer dimensions [m].
+        wall_thickness_m: wall and floor thickness [m].
+        segments: number of wall boxes.
+    """
+
+    __pydantic_config__ = SPEC_CONFIG
+    rim_diameter_m: float
+    base_diameter_m: float
+    height_m: float
+    wall_thickness_m: float = 0.004
+    segments: int = 12
+
+    def __post_init__(self) -> None:
+        _positive(
+            self, "rim_diameter_m", "base_diameter_m", "height_m", "wall_thickness_m"
+        )
+        if self.segments < 6:
+            raise ValueError("segments must be at least 6")
+        if 2.0 * self.wall_thickness_m >= min(self.rim_diameter_m, self.height_m):
+            raise ValueError("wall_thickness_m is too large for the cup")
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class MugShape:
+    """A straight mug (an open cylinder shell with a floor) with a handle at +x.
+
+    Attributes:
+        body_diameter_m, height_m: outer body dimensions [m].
+        handle_width_m: how far the handle stands out of the body [m].
+        handle_height_m: vertical extent of the handle [m].
+        wall_thickness_m: wall, floor and handle bar thickness [m].
+        segments: number of wall boxes.
+    """
+
+    __pydantic_config__ = SPEC_CONFIG
+    body_diameter_m: float
+    height_m: float
+    handle_width_m: float
+    handle_height_m: float
+    wall_thickness_m: float = 0.005
+    segments: int = 12
+
+    def __post_init__(self) -> None:
+        _positive(
+            self,
+            "body_diameter_m",
+            "height_m",
+            "handle_width_m",
+            "handle_height_m",
+            "wall_thickness_m",
+        )
+        if self.handle_height_m > self.height_m:
+            raise ValueError("handle_height_m must not exceed height_m")
+        if self.segments < 6:
+            raise ValueError("segments must be at least 6")
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class PartSpec:
+    """One extra primitive in the object frame.
+
+    Attributes:
+        type: primitive type.
+        size_m: box full extents (x, y, z); cylinder (diameter, height); sphere
+            (diameter,) [m].
+        pos_m: centre in the object frame [m].
+    """
+
+    __pydantic_config__ = SPEC_CONFIG
+    type: Literal["box", "cylinder", "sphere"]
+    size_m: tuple[float, ...]
+    pos_m: tuple[float, float, float]
+
+    def __post_init__(self) -> None:
+        expected = {"box": 3, "cylinder": 2, "sphere": 1}[self.type]
+        if len(self.size_m) != expected or min(self.size_m) <= 0.0:
+            raise ValueError(
+                f"a {self.type} part needs {expected} positive size_m values"
+            )
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class ShapeSpec:
+    """Exactly one base shape, plus optional extra parts."""
+
+    __pydantic_config__ = SPEC_CONFIG
+    box: BoxShape | None = None
+    cylinder: CylinderShape | None = None
+    sphere: SphereShape | None = None
+    tube: TubeShape | None = None
+    cup: CupShape | None = None
+    mug: MugShape | None = None
+    bowl: CupShape | None = None
+    extra_parts: tuple[PartSpec, ...] = ()
+
+    def __post_init__(self) -> None:
+        given = [k for k in _SHAPE_KINDS if getattr(self, k) is not None]
+        if len(given) != 1:
+            raise ValueError(
+                f"give exactly one of {', '.join(_SHAPE_KINDS)} (got {given or 'none'})"
+            )
+
+    @property
+    def kind(self) -> str:
+        """The base shape's name (``box``, ``mug``, ...)."""
+        return next(k for k in _SHAPE_KINDS if getattr(self, k) is not None)
+
+
+_SHAPE_KINDS = ("box", "cylinder", "sphere", "tube", "cup", "mug", "bowl")
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class ObjectPlacementSpec:
+    """How the object is placed on a table at reset.
+
+    Attributes:
+        yaw_deg: yaw range sampled uniformly [deg], in the table frame (0: the
+            object's x axis points away from the robot's side of the table).
+    """
+
+    __pydantic_config__ = SPEC_CONFIG
+    yaw_deg: tuple[float, float] = (-180.0, 180.0)
+
+    def __post_init__(self) -> None:
+        if self.yaw_deg[0] > self.yaw_deg[1]:
+            raise ValueError("yaw_deg must be (low, high) with low <= high")
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class ObjectSpec:
+    """One graspable object.
+
+    Attributes:
+        name: object id (the file stem, e.g. ``mug``).
+        description: what it is and where the numbers come from.
+        mass_kg: total mass [kg], spread over the parts by volume.
+        rgba: colour (red, green, blue, alpha in [0, 1]).
+        friction: sliding [-], torsional [m] and rolling [m] friction of its surface
+            against the table and the finger pads.
+        condim: contact dimensionality (4: sliding + torsion; 6: also rolling).
+        shape: the geometry.
+        placement: the yaw range used when it is placed.
+    """
+
+    __pydantic_config__ = SPEC_CONFIG
+    name: str
+    description: str = ""
+    mass_kg: float
+    rgba: tuple[float, float, float, float]
+    friction: tuple[float, float, float] = (0.7, 0.01, 0.0001)
+    condim: Literal[3, 4, 6] = 4
+    shape: ShapeSpec
+    placement: ObjectPlacementSpec = ObjectPlacementSpec()
+
+    def __post_init__(self) -> None:
+        if self.mass_kg <= 0.0:
+            raise ValueError("mass_kg must be positive")
+        if not all(0.0 <= c <= 1.0 for c in self.rgba):
+            raise ValueError("rgba values must lie in [0, 1]")
+        if self.friction[0] <= 0.0 or min(self.friction) < 0.0:
+            raise ValueError(
+                "friction must be (sliding > 0, torsional >= 0, roll >= 0)"
+            )
+
+
+def available_objects() -> tuple[str, ...]:
+    """Names of the object files in ``configs/objects/``."""
+    return tuple(sorted(p.stem for p in (configs_dir() / "objects").glob("*.yaml")))
+
+
+def load_object_spec(name_or_path: str | Path) -> ObjectSpec:
+    """Load an object file by name (``configs/objects/<name>.yaml``) or path.
+
+    Args:
+        name_or_path: an object name or a path to a YAML file.
+
+    Returns:
+        The validated spec.
+
+    Raises:
+        UnknownNameError: no object of that name (the message lists them all).
+        common.ConfigError: the file is malformed (file, line, allowed keys).
+    """
+    path = Path(name_or_path)
+    if path.suffix not in (".yaml", ".yml"):
+        path = configs_dir() / "objects" / f"{name_or_path}.yaml"
+        if not path.is_file():
+            raise UnknownNameError("object", str(name_or_path), available_objects())
+    data = load_yaml(path, what="object file")
+    return parse_spec(ObjectSpec, data, source=path, what="object file")
