@@ -1,0 +1,258 @@
+"""``Perception``: the robot's eyes, from one head RGB-D frame to a detection.
+
+It uses only what the robot's sensor gives (the image, the depth, the intrinsics
+and the camera pose); ground truth is the referee's and never reaches it. Steps:
+point cloud, supporting plane (RANSAC), objects on it, the target among them (the
+only or largest one, or the one an :class:`AppearanceModel` names), and its
+position: eq. (8), the mean of its points, or with ``correction="extent"`` the
+centre of its fitted box.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from common import SPEC_CONFIG
+from world.errors import UnknownNameError
+from world.perception.appearance import AppearanceModel, appearance_features
+from world.perception.cloud import point_cloud
+from world.perception.clusters import ClusterSettings
+from world.perception.detection import (
+    CentroidCorrection,
+    Detection,
+    NotDetected,
+    NotDetectedReason,
+)
+from world.perception.plane import PlaneSearch
+from world.perception.segmentation import ObjectCandidate, Segmentation, segment_cloud
+from world.readings import RGBDFrame
+
+__all__ = ("Perception", "PerceptionParams")
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class PerceptionParams:
+    """Perception settings (a skill's ``params:`` may carry them).
+
+    Attributes:
+        pixel_stride: use every n-th row and column of the image [px]; 2 keeps
+            thousands of points on a small object at 1 m and quarters the cost.
+        correction: ``"none"`` (eq. 8) or ``"extent"`` (box centre); see
+            :data:`world.perception.CentroidCorrection`.
+        plane: supporting-plane search.
+        objects: how points above the plane become objects.
+        max_match_cost: largest appearance cost at which a candidate may be the
+            requested target [-] (module :mod:`.appearance`).
+        min_valid_fraction: fewest depth returns, as a share of the grid, to
+            search at all.
+        max_logged_points: most points kept in a detection for logging.
+    """
+
+    __pydantic_config__ = SPEC_CONFIG
+    pixel_stride: int = 2
+    correction: CentroidCorrection = "none"
+    plane: PlaneSearch = field(default_factory=PlaneSearch)
+    objects: ClusterSettings = field(default_factory=ClusterSettings)
+    max_match_cost: float = 6.0
+    min_valid_fraction: float = 0.05
+    max_logged_points: int = 5000
+
+    def __post_init__(self) -> None:
+        if self.pixel_stride < 1:
+            raise ValueError("pixel_stride must be >= 1")
+        if self.max_match_cost <= 0.0 or not 0.0 <= self.min_valid_fraction < 1.0:
+            raise ValueError("max_match_cost > 0 and 0 <= min_valid_fraction < 1")
+        if self.max_logged_points < 1:
+            raise ValueError("max_logged_points must be >= 1")
+
+
+class Perception:
+    """Detects objects on a supporting surface in head RGB-D frames.
+
+    Args:
+        params: settings.
+        appearance: known objects' appearances; needed to ask for a ``target``
+            and to label detections.
+    """
+
+    def __init__(
+        self,
+        params: PerceptionParams = PerceptionParams(),
+        appearance: AppearanceModel | None = None,
+    ) -> None:
+        self._params = params
+        self._appearance = appearance
+
+    @property
+    def params(self) -> PerceptionParams:
+        """The settings."""
+        return self._params
+
+    @property
+    def appearance(self) -> AppearanceModel | None:
+        """The appearance model, if any."""
+        return self._appearance
+
+    def __repr__(self) -> str:
+        known = None if self._appearance is None else len(self._appearance.objects)
+        return (
+            f"Perception(correction={self._params.correction!r}, "
+            f"stride={self._params.pixel_stride}, known_objects={known})"
+        )
+
+    def segment(
+        self, frame: RGBDFrame, *, rng: np.random.Generator
+    ) -> Segmentation | NotDetected:
+        """The supporting plane and every object on it (no target chosen).
+
+        Args:
+            frame: one head RGB-D frame.
+            rng: the RANSAC generator.
+
+        Returns:
+            The segmentation, or :class:`NotDetected` (no depth, no surface).
+        """
+        p = self._params
+        cloud = point_cloud(frame, stride=p.pixel_stride)
+        if cloud.n_valid < max(3.0, p.min_valid_fraction * cloud.valid.size):
+            return NotDetected(
+                reason=NotDetectedReason.NO_DEPTH,
+                message=f"only {cloud.n_valid} of {cloud.valid.size} pixels have depth",
+                time_s=frame.time_s,
+            )
+        seg = segment_cloud(cloud, rng, plane_search=p.plane, clusters=p.objects)
+        if seg is None:
+            return NotDetected(
+                reason=NotDetectedReason.NO_SUPPORT,
+                message=(
+                    "no horizontal plane holds "
+                    f"{p.plane.min_fraction:.0%} of the points in view"
+                ),
+                time_s=frame.time_s,
+            )
+        return seg
+
+    def detect(
+        self,
+        frame: RGBDFrame,
+        *,
+        target: str | None = None,
+        rng: np.random.Generator,
+    ) -> Detection | NotDetected:
+        """Find the target on the supporting surface in view.
+
+        Args:
+            frame: one head RGB-D frame.
+            target: an object id of the appearance model, or ``None`` for the
+                largest object on the surface (the campaign has one).
+            rng: the RANSAC generator; the same frame and seed give the same
+                result.
+
+        Returns:
+            The detection, or :class:`NotDetected` with the reason. Not finding
+            the object never raises.
+
+        Raises:
+            UnknownNameError: ``target`` is given but the appearance model (or the
+                lack of one) does not know it: a setup error.
+        """
+        if target is not None:
+            if self._appearance is None:
+                raise UnknownNameError(
+                    "object",
+                    target,
+                    (),
+                    fix="Give Perception an AppearanceModel to ask for a target",
+                )
+            self._appearance.require(target)
+        seg = self.segment(frame, rng=rng)
+        if isinstance(seg, NotDetected):
+            return NotDetected(
+                reason=seg.reason,
+                message=seg.message,
+                time_s=seg.time_s,
+                target=target,
+            )
+        table_z = seg.plane.offset_m / float(seg.plane.normal_world[2])
+        if not seg.candidates:
+            return NotDetected(
+                reason=NotDetectedReason.NO_OBJECT,
+                message=f"nothing stands on the surface at {table_z:.3f} m",
+                time_s=frame.time_s,
+                target=target,
+                table_height_m=table_z,
+            )
+        chosen, label, cost = self._choose(seg.candidates, target)
+        if chosen is None:
+            return NotDetected(
+                reason=NotDetectedReason.TARGET_NOT_FOUND,
+                message=(
+                    f"none of {len(seg.candidates)} object(s) on the surface looks "
+                    f"like {target!r} (best cost {cost:.2f} > "
+                    f"{self._params.max_match_cost})"
+                    if label is not None
+                    else f"none of {len(seg.candidates)} object(s) looks like "
+                    f"{target!r}"
+                ),
+                time_s=frame.time_s,
+                target=target,
+                n_candidates=len(seg.candidates),
+                table_height_m=table_z,
+            )
+        return self._detection(frame, seg, chosen, label, cost)
+
+    def _choose(
+        self, candidates: tuple[ObjectCandidate, ...], target: str | None
+    ) -> tuple[ObjectCandidate | None, str | None, float]:
+        """The candidate to report, its label and its cost."""
+        model = self._appearance
+        if model is None:
+            return candidates[0], None, 0.0
+        labelled = []
+        for c in candidates:
+            features = appearance_features(c.rgb, c.box)
+            label, cost = model.identify(features)
+            labelled.append((c, label, cost, features))
+        if target is None:
+            c, label, cost, _ = labelled[0]
+            return c, label, cost
+        wanted = model.require(target)
+        best: tuple[ObjectCandidate | None, float] = (None, float("inf"))
+        for c, label, _, features in labelled:
+            cost = wanted.cost(features)
+            if label == target and cost < best[1]:
+                best = (c, cost)
+        if best[0] is None or best[1] > self._params.max_match_cost:
+            lowest = min(wanted.cost(f) for *_, f in labelled)
+            return None, target, lowest
+        return best[0], target, best[1]
+
+    def _detection(
+        self,
+        frame: RGBDFrame,
+        seg: Segmentation,
+        c: ObjectCandidate,
+        label: str | None,
+        cost: float,
+    ) -> Detection:
+        p = self._params
+        position = c.centroid_world if p.correction == "none" else c.box.center_world
+        keep = np.linspace(0, c.n_points - 1, min(c.n_points, p.max_logged_points))
+        keep = np.unique(keep.round().astype(np.intp))
+        return Detection(
+            time_s=frame.time_s,
+            position_world=np.array(position, dtype=np.float64),
+            centroid_world=np.array(c.centroid_world, dtype=np.float64),
+            box=c.box,
+            table_height_m=seg.plane.height_at(c.centroid_world[:2]),
+            plane=seg.plane,
+            correction=p.correction,
+            n_points=c.n_points,
+            label=label,
+            score=float(np.exp(-cost)),
+            n_candidates=len(seg.candidates),
+            points_world=np.array(c.points_world[keep], dtype=np.float64),
+            rgb=np.array(c.rgb[keep], dtype=np.uint8),
+        )
