@@ -19,16 +19,28 @@ import math
 from collections.abc import Mapping
 
 import numpy as np
+from numpy.typing import NDArray
 
 from world.errors import UnknownNameError
 from world.names import ARM_JOINTS, BASE_JOINTS, GRIPPER_JOINT, HEAD_JOINTS
 from world.robot_spec import RobotSpec
 from world.sim import Sim, gripper_angle_for_width
 
-__all__ = ("BaseDriver", "GripperDriver", "HSRDrivers", "JointDriver")
+__all__ = (
+    "COMMANDABLE_JOINTS",
+    "BaseDriver",
+    "FollowingErrorLimit",
+    "GripperDriver",
+    "HSRDrivers",
+    "JointDriver",
+)
 
 #: Joints that take joint commands (the base takes base-frame velocities instead).
 COMMANDABLE_JOINTS: tuple[str, ...] = (*ARM_JOINTS, *HEAD_JOINTS)
+
+
+def _clip(value: float, low: float, high: float) -> float:
+    return low if value < low else high if value > high else value
 
 
 class BaseDriver:
@@ -36,58 +48,69 @@ class BaseDriver:
 
     def __init__(self, sim: Sim, robot: RobotSpec) -> None:
         self._sim = sim
-        self._limits = robot.base
-        self._period = robot.driver_period_s
+        limits = robot.base
+        self._max_speed = (
+            limits.max_linear_speed_mps,
+            limits.max_linear_speed_mps,
+            limits.max_angular_speed_radps,
+        )
+        period = robot.driver_period_s
+        self._max_step = (
+            limits.max_linear_acceleration_mps2 * period,
+            limits.max_linear_acceleration_mps2 * period,
+            limits.max_angular_acceleration_radps2 * period,
+        )
         ix = sim.index
-        self._ctrl = [ix.actuator_id(j) for j in BASE_JOINTS]
+        self._ctrl = tuple(ix.actuator_id(j) for j in BASE_JOINTS)
         self._yaw_adr = ix.qpos_adr(BASE_JOINTS[2])
+        self.reset()
+
+    def stop_now(self) -> None:
+        """Zero command and zero applied velocity, without the deceleration ramp."""
         self.reset()
 
     def reset(self) -> None:
         """Stop: zero command and zero applied velocity."""
-        self._target = np.zeros(3)
-        self._applied = np.zeros(3)
-        self._before = np.zeros(3)
+        self._target = [0.0, 0.0, 0.0]
+        self._applied = [0.0, 0.0, 0.0]
+        self._before = [0.0, 0.0, 0.0]
         self._tick_step = -1
         self._write()
 
     @property
-    def target(self) -> np.ndarray:
+    def target(self) -> NDArray[np.float64]:
         """Commanded (vx [m/s], vy [m/s], wz [rad/s]) in the base frame, clipped."""
-        return self._target.copy()
+        return np.array(self._target)
 
     @property
-    def applied(self) -> np.ndarray:
+    def applied(self) -> NDArray[np.float64]:
         """Velocity applied this period after the acceleration ramp (base frame)."""
-        return self._applied.copy()
+        return np.array(self._applied)
 
     def command(self, vx_mps: float, vy_mps: float, wz_radps: float) -> None:
         """Set the base-frame velocity command (clipped to the speed limits)."""
-        lin, ang = (
-            self._limits.max_linear_speed_mps,
-            self._limits.max_angular_speed_radps,
-        )
-        self._target = np.array(
-            [
-                float(np.clip(vx_mps, -lin, lin)),
-                float(np.clip(vy_mps, -lin, lin)),
-                float(np.clip(wz_radps, -ang, ang)),
-            ]
-        )
+        self._target = [
+            _clip(float(v), -limit, limit)
+            for v, limit in zip(
+                (vx_mps, vy_mps, wz_radps), self._max_speed, strict=True
+            )
+        ]
         if self._sim.step_index == self._tick_step:
             self._ramp()  # same instant as the tick: redo this period's ramp
 
     def tick(self) -> None:
         """Start a new period: ramp from the last period's velocity."""
-        self._before = self._applied.copy()
+        self._before = self._applied
         self._tick_step = self._sim.step_index
         self._ramp()
 
     def _ramp(self) -> None:
-        lin = self._limits.max_linear_acceleration_mps2 * self._period
-        ang = self._limits.max_angular_acceleration_radps2 * self._period
-        step = np.clip(self._target - self._before, [-lin, -lin, -ang], [lin, lin, ang])
-        self._applied = self._before + step
+        self._applied = [
+            b + _clip(t - b, -step, step)
+            for t, b, step in zip(
+                self._target, self._before, self._max_step, strict=True
+            )
+        ]
         self._write()
 
     def _write(self) -> None:
@@ -113,6 +136,11 @@ class JointDriver:
         }
         self._vmax = {j: robot.servos[j].max_velocity for j in COMMANDABLE_JOINTS}
         self._amax = {j: robot.servos[j].max_acceleration for j in COMMANDABLE_JOINTS}
+        self._range = {j: ix.joint_range(j) for j in COMMANDABLE_JOINTS}
+        self._servo = {
+            j: (self._ctrl[j], self._act[j], self._vmax[j], self._amax[j])
+            for j in COMMANDABLE_JOINTS
+        }
         self.reset()
 
     def reset(self) -> None:
@@ -134,7 +162,7 @@ class JointDriver:
         self._check(velocities)
         for name, v in velocities.items():
             vmax = self._vmax[name]
-            self._velocity[name] = float(np.clip(v, -vmax, vmax))
+            self._velocity[name] = _clip(float(v), -vmax, vmax)
             self._position.pop(name, None)
             self._sim.data.ctrl[self._ctrl[name]] = self._velocity[name]
 
@@ -144,9 +172,12 @@ class JointDriver:
         Each joint follows a trapezoidal profile, re-planned every period.
         """
         self._check(positions)
+        ctrl = self._sim.data.ctrl
         for name, q in positions.items():
-            low, high = self._sim.index.joint_range(name)
-            self._position[name] = float(np.clip(q, low, high))
+            low, high = self._range[name]
+            if name not in self._position:  # entering position mode: ramp from here
+                self._rate_before[name] = float(ctrl[self._ctrl[name]])
+            self._position[name] = _clip(float(q), low, high)
         if self._sim.step_index == self._tick_step:
             self._follow()
 
@@ -157,27 +188,25 @@ class JointDriver:
     def tick(self) -> None:
         """Update the rates of joints in position mode."""
         self._tick_step = self._sim.step_index
+        if not self._position:
+            return
         ctrl = self._sim.data.ctrl
-        for name in COMMANDABLE_JOINTS:
+        for name in self._position:
             self._rate_before[name] = float(ctrl[self._ctrl[name]])
         self._follow()
 
     def _follow(self) -> None:
         act, ctrl, period = self._sim.data.act, self._sim.data.ctrl, self._period
         for name, target in self._position.items():
-            vmax, amax = self._vmax[name], self._amax[name]
-            error = target - float(act[self._act[name]])
+            c, a, vmax, amax = self._servo[name]
+            error = target - act[a]
             # Fastest rate that can still stop at the target, and lands on it.
-            stop = min(vmax, math.sqrt(2.0 * amax * abs(error)), abs(error) / period)
+            distance = abs(error)
+            stop = min(vmax, math.sqrt(2.0 * amax * distance), distance / period)
             before = self._rate_before[name]
-            rate = float(
-                np.clip(
-                    math.copysign(stop, error),
-                    before - amax * period,
-                    before + amax * period,
-                )
-            )
-            ctrl[self._ctrl[name]] = rate
+            dv = amax * period
+            rate = stop if error >= 0.0 else -stop
+            ctrl[c] = _clip(rate, before - dv, before + dv)
 
 
 class GripperDriver:
@@ -209,7 +238,7 @@ class GripperDriver:
     def command_width(self, width_m: float) -> None:
         """Open or close to ``width_m`` between the fingertips [m]."""
         angle = gripper_angle_for_width(self._robot, width_m)
-        self._goal = float(np.clip(angle, self._low, self._high))
+        self._goal = _clip(angle, self._low, self._high)
         if self._effort_N is not None:  # leaving effort mode: ramp from the fingers
             self._before = float(self._sim.data.qpos[self._qadr])
             self._sim.data.ctrl[self._ctrl] = self._before
@@ -244,27 +273,75 @@ class GripperDriver:
         if self._effort_N is not None:
             q = float(self._sim.data.qpos[self._qadr])
             offset = self.grip_torque_Nm(self._effort_N) / self._spec.kp_Nm_per_rad
-            ctrl[self._ctrl] = float(np.clip(q - offset, self._low, self._high))
+            ctrl[self._ctrl] = _clip(q - offset, self._low, self._high)
             return
         step = self._spec.max_velocity_radps * self._period
-        ctrl[self._ctrl] = self._before + float(
-            np.clip(self._goal - self._before, -step, step)
-        )
+        ctrl[self._ctrl] = self._before + _clip(self._goal - self._before, -step, step)
+
+
+class FollowingErrorLimit:
+    """Anti-windup for the velocity servos: the set point stays near the joint.
+
+    A velocity servo integrates its command into a set point. If the joint is
+    blocked (the base against a table), an unbounded set point would run ahead and
+    keep pushing after the command is reversed. Each period the set point is pulled
+    back to within ``FOLLOWING_ERROR_FACTOR`` times the servo's lag at full speed
+    (``kv * max_velocity / kp``) of the joint, as a real drive's following-error
+    limit does.
+    """
+
+    #: Allowed following error as a multiple of the full-speed lag.
+    FOLLOWING_ERROR_FACTOR = 2.0
+
+    def __init__(self, sim: Sim, robot: RobotSpec) -> None:
+        self._sim = sim
+        ix = sim.index
+        names = (*BASE_JOINTS, *COMMANDABLE_JOINTS)
+        self._servos = [
+            (
+                int(sim.model.actuator_actadr[ix.actuator_id(j)]),
+                ix.qpos_adr(j),
+                self.FOLLOWING_ERROR_FACTOR
+                * robot.servos[j].kv
+                * robot.servos[j].max_velocity
+                / robot.servos[j].kp,
+            )
+            for j in names
+        ]
+
+    def tick(self) -> None:
+        """Clamp every set point to its following-error band."""
+        act, qpos = self._sim.data.act, self._sim.data.qpos
+        for a, p, limit in self._servos:  # plain floats: ~10x faster than numpy here
+            q = qpos[p]
+            error = act[a] - q
+            if error > limit:
+                act[a] = q + limit
+            elif error < -limit:
+                act[a] = q - limit
+
+    def sync(self) -> None:
+        """Set every set point to its joint's position (hold where it is)."""
+        act, qpos = self._sim.data.act, self._sim.data.qpos
+        for a, p, _ in self._servos:
+            act[a] = qpos[p]
 
 
 class HSRDrivers:
-    """The controller that ticks the three drivers at the robot's driver period."""
+    """The controller that ticks the drivers at the robot's driver period."""
 
     def __init__(
         self,
         base: BaseDriver,
         joints: JointDriver,
         gripper: GripperDriver,
+        limit: FollowingErrorLimit,
         period_s: float,
     ) -> None:
         self.base = base
         self.joints = joints
         self.gripper = gripper
+        self.limit = limit
         self._period_s = period_s
 
     @property
@@ -275,9 +352,16 @@ class HSRDrivers:
     def update(self, time_s: float) -> None:
         """Tick every driver (``time_s`` is unused: the drivers read the sim)."""
         del time_s
+        self.limit.tick()
         self.base.tick()
         self.joints.tick()
         self.gripper.tick()
+
+    def hold(self) -> None:
+        """Stop now: base velocity zero at once, every servo holds where it is."""
+        self.base.stop_now()
+        self.joints.reset()
+        self.limit.sync()
 
     def reset(self) -> None:
         """Clear all commands (after a Sim reset)."""

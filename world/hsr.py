@@ -22,6 +22,7 @@ from numpy.typing import NDArray
 from world.drivers import (
     COMMANDABLE_JOINTS,
     BaseDriver,
+    FollowingErrorLimit,
     GripperDriver,
     HSRDrivers,
     JointDriver,
@@ -82,6 +83,7 @@ class HSR:
             BaseDriver(sim, self._robot),
             JointDriver(sim, self._robot),
             GripperDriver(sim, self._robot),
+            FollowingErrorLimit(sim, self._robot),
             self._robot.driver_period_s,
         )
         sim.add_controller(self._drivers)
@@ -274,9 +276,12 @@ class HSR:
         )
 
     def hold(self) -> None:
-        """Stop the base and hold every arm and head joint where it is now."""
-        self.stop_base()
-        self.command_joint_velocities(dict.fromkeys(COMMANDABLE_JOINTS, 0.0))
+        """Stop now (a safety stop).
+
+        The base stops without its ramp and every base, arm and head servo holds
+        the position it has at this instant. The gripper keeps its command.
+        """
+        self._drivers.hold()
 
     def open_gripper(self) -> None:
         """Open the gripper fully."""

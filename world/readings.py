@@ -53,9 +53,12 @@ class BasePose:
 class Wrench:
     """Force and torque of the wrist sensor, in ``wrist_ft_sensor_frame``.
 
-    The sensor measures what the hand side (``wrist_roll_link`` and below, with any
-    held object) exerts through the sensor, including the hand's own weight, as the
-    real sensor does before offset compensation.
+    The reading is the wrench the arm side exerts on the hand side
+    (``wrist_roll_link`` and below, with any held object) through the sensor, about
+    the sensor origin, in the sensor frame (z points back towards the arm). It
+    includes the hand's own weight, as the real sensor does before offset
+    compensation: with the hand pointing straight up it reads about
+    ``(0, 0, -10.3) N``; a held object adds its weight.
 
     Attributes:
         time_s: sim time [s].

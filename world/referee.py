@@ -63,13 +63,16 @@ class Referee:
 
     Args:
         sim: the Sim to judge.
-        period_s: observation period [s]; default the physics timestep (every
-            step, so no force peak is missed).
+        period_s: observation period [s]; default the robot's control period
+            (``driver_period_s``, 10 ms). Observing every 5 ms physics step instead
+            changes a measured impact peak by about 1 % (docs/world.md) and costs
+            about 10 % more wall time; pass ``sim.timestep_s`` for that.
     """
 
     def __init__(self, sim: Sim, *, period_s: float | None = None) -> None:
         self._sim = sim
-        self._period_s = sim.timestep_s if period_s is None else period_s
+        default = sim.scene.robot.driver_period_s
+        self._period_s = default if period_s is None else period_s
         ix = sim.index
         names = sim.scene.sensors
         self._body = ix.body_id(sim.scene.object_body)
@@ -84,13 +87,10 @@ class Referee:
         self._left = ix.sensor_slice(names.object_left_finger)
         self._right = ix.sensor_slice(names.object_right_finger)
         self._robot = ix.sensor_slice(names.object_robot)
-        robot_table = ix.sensor_slice(names.robot_table)
-        self._robot_table = np.arange(robot_table.start + 1, robot_table.stop)
+        # First force component of each net-force contact sensor (after "found").
+        self._robot_table = ix.sensor_slice(names.robot_table).start + 1
         others = [names.robot_floor, *names.robot_obstacles]
-        self._robot_env = [
-            np.arange(ix.sensor_slice(n).start + 1, ix.sensor_slice(n).stop)
-            for n in others
-        ]
+        self._robot_env = [ix.sensor_slice(n).start + 1 for n in others]
         self.reset()
         sim.add_controller(self)
         sim.add_reset_hook(self.reset)
@@ -109,13 +109,14 @@ class Referee:
         """Record the contact forces of this step."""
         del time_s
         s = self._sim.data.sensordata
-        f = s[self._robot_table]
-        table = math.sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2])
+        i = self._robot_table
+        table = math.sqrt(s[i] * s[i] + s[i + 1] * s[i + 1] + s[i + 2] * s[i + 2])
         self._max_table = max(self._max_table, table)
         env = table
-        for idx in self._robot_env:
-            g = s[idx]
-            env = max(env, math.sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]))
+        for i in self._robot_env:
+            env = max(
+                env, math.sqrt(s[i] * s[i] + s[i + 1] * s[i + 1] + s[i + 2] * s[i + 2])
+            )
         self._max_env = max(self._max_env, env)
 
     # ------------------------------------------------------------- verdicts

@@ -197,6 +197,7 @@ def compose_spec(
     """
     for config in (scene.robot_start.configuration, scene.pregrasp_configuration):
         robot.configuration(config)  # raises UnknownNameError with the choices
+    _check_region(scene)
     spec = mujoco.MjSpec.from_file(str(HSRB_MJCF))
     spec.modelname = f"{scene.name}__{obj.name}"
     _apply_physics(spec, scene)
@@ -209,6 +210,21 @@ def compose_spec(
     sensors = SensorNames(robot_obstacles=obstacle_sensors)
     _add_contact_sensors(spec, obj.name, sensors, scene)
     return spec, sensors
+
+
+def _check_region(scene: SceneSpec) -> None:
+    depth, width = scene.table.top_size_m
+    region = scene.placement
+    x_ok = 0.0 <= region.x_from_near_edge_m[0] <= region.x_from_near_edge_m[1] <= depth
+    y_ok = -0.5 * width <= region.y_m[0] <= region.y_m[1] <= 0.5 * width
+    if not (x_ok and y_ok):
+        raise WorldConfigError(
+            f"scene {scene.name!r}: placement region x_from_near_edge_m "
+            f"{region.x_from_near_edge_m}, y_m {region.y_m} is not on the "
+            f"{depth} x {width} m table top",
+            fix="Keep x_from_near_edge_m within [0, depth] and y_m within "
+            "[-width/2, width/2], each as (low, high)",
+        )
 
 
 def _apply_physics(spec: mujoco.MjSpec, scene: SceneSpec) -> None:
@@ -302,6 +318,7 @@ def _add_room(spec: mujoco.MjSpec, scene: SceneSpec) -> None:
             diffuse=list(light.diffuse),
             castshadow=int(light.castshadow),
         )
+    spec.visual.quality.offsamples = scene.rendering.msaa_samples
     spec.visual.headlight.ambient = [0.35, 0.35, 0.35]
     spec.visual.headlight.diffuse = [0.35, 0.35, 0.35]
     # Depth is rendered between znear and zfar (both times the model extent).

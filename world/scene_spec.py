@@ -28,6 +28,7 @@ __all__ = (
     "OverviewCameraSpec",
     "PhysicsSpec",
     "PlacementRegionSpec",
+    "RenderingSpec",
     "RobotStartSpec",
     "SceneSpec",
     "TableSpec",
@@ -190,6 +191,25 @@ class PhysicsSpec:
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
+class RenderingSpec:
+    """Offscreen rendering settings.
+
+    Attributes:
+        msaa_samples: multisample anti-aliasing samples of offscreen images. 4
+            blends edge pixels as a real lens does (perception is tuned on it); 0
+            renders an RGB-D frame about twice as fast on the CPU (docs/world.md)
+            but leaves aliased, mixed-colour edge pixels.
+    """
+
+    __pydantic_config__ = SPEC_CONFIG
+    msaa_samples: int = 4
+
+    def __post_init__(self) -> None:
+        if self.msaa_samples not in (0, 1, 2, 4, 8, 16):
+            raise ValueError("msaa_samples must be one of 0, 1, 2, 4, 8, 16")
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
 class SceneSpec:
     """A room with one table.
 
@@ -206,6 +226,7 @@ class SceneSpec:
         lights: lights.
         floor_size_m: half extents of the floor plane (x, y) [m].
         physics: solver settings.
+        rendering: offscreen rendering settings.
     """
 
     __pydantic_config__ = SPEC_CONFIG
@@ -222,6 +243,7 @@ class SceneSpec:
     )
     floor_size_m: tuple[float, float] = (4.0, 4.0)
     physics: PhysicsSpec = PhysicsSpec()
+    rendering: RenderingSpec = RenderingSpec()
 
     def __post_init__(self) -> None:
         names = [o.name for o in self.obstacles]

@@ -43,7 +43,14 @@ camera:                           # head Xtion in simulation [ROS2DOC, HSRB_DESC
 configurations:                   # [m] for arm_lift_joint, [rad] otherwise
   neutral: {arm_lift_joint: 0.0, arm_flex_joint: 0.0, arm_roll_joint: 0.0, wrist_flex_joint: -1.57, wrist_roll_joint: 0.0}   # [MOVEIT]
   go: {arm_lift_joint: 0.0, arm_flex_joint: 0.0, arm_roll_joint: -1.57, wrist_flex_joint: -1.57, wrist_roll_joint: 0.0}      # [MOVEIT]
+  # Safe transport pose (the paper's retreat target): 'go', hand tucked in front of
+  # the base at 0.67 m; back away from the table before folding (raising the lift
+  # in it would bring the open fingers against the head).
   folded: {arm_lift_joint: 0.0, arm_flex_joint: 0.0, arm_roll_joint: -1.57, wrist_flex_joint: -1.57, wrist_roll_joint: 0.0}
-  pregrasp_dining_table: {arm_lift_joint: 0.11, arm_flex_joint: -0.4, arm_roll_joint: 0.0, wrist_flex_joint: -1.17, wrist_roll_joint: 0.0}
-  pregrasp_coffee_table: {arm_lift_joint: 0.05, arm_flex_joint: -1.4, arm_roll_joint: 0.0, wrist_flex_joint: -0.17, wrist_roll_joint: 0.0}
+  # Sideways grasp poses, one per surface (the paper's lower one for objects below
+  # 0.5 m): palm horizontal (arm_flex + wrist_flex = -1.57), fingers closing
+  # sideways; grasp point 0.81 m high, 0.48 m ahead of the base (dining) and
+  # 0.49 m high, 0.69 m ahead (coffee table), 0.078 m left of the base axis.
+  pregrasp_dining_table: {arm_lift_joint: 0.16, arm_flex_joint: -0.4, arm_roll_joint: 0.0, wrist_flex_joint: -1.17, wrist_roll_joint: 0.0}
+  pregrasp_coffee_table: {arm_lift_joint: 0.1, arm_flex_joint: -1.4, arm_roll_joint: 0.0, wrist_flex_joint: -0.17, wrist_roll_joint: 0.0}
   head_neutral: {head_pan_joint: 0.0, head_tilt_joint: 0.0}
