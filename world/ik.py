@@ -34,6 +34,7 @@ from numpy.typing import NDArray
 __all__ = (
     "DampingParams",
     "WDLSSolution",
+    "WDLSSolver",
     "capability",
     "limit_joint_velocities",
     "split_velocity",
@@ -79,6 +80,85 @@ class WDLSSolution:
     damping: float
 
 
+class WDLSSolver:
+    """WDLS with fixed weights and damping, validated once (the controller's hot path).
+
+    Args:
+        n_task: task rows ``m``.
+        n_joints: joints ``n``.
+        task_weights: per-row weights ``(m,)``, positive (default ones).
+        joint_weights: per-joint weights ``(n,)``, positive; larger moves less
+            (default ones).
+        damping: damping schedule (default :class:`DampingParams`).
+
+    Raises:
+        ValueError: a weight has the wrong shape or is not positive.
+    """
+
+    def __init__(
+        self,
+        n_task: int,
+        n_joints: int,
+        *,
+        task_weights: FloatArray | None = None,
+        joint_weights: FloatArray | None = None,
+        damping: DampingParams | None = None,
+    ) -> None:
+        wx = (
+            np.ones(n_task) if task_weights is None else np.asarray(task_weights, float)
+        )
+        wq = (
+            np.ones(n_joints)
+            if joint_weights is None
+            else np.asarray(joint_weights, float)
+        )
+        if wx.shape != (n_task,) or wq.shape != (n_joints,):
+            raise ValueError(f"weights must have shapes ({n_task},) and ({n_joints},)")
+        if np.any(wx <= 0.0) or np.any(wq <= 0.0):
+            raise ValueError("weights must be positive")
+        self._shape = (n_task, n_joints)
+        self._sx = np.sqrt(wx)
+        self._sq_inv = 1.0 / np.sqrt(wq)
+        self._scale = self._sx[:, None] * self._sq_inv[None, :]
+        params = damping or DampingParams()
+        self._lambda_max2 = params.lambda_max**2
+        self._epsilon = params.epsilon
+
+    def solve(self, jacobian: FloatArray, task_velocity: FloatArray) -> WDLSSolution:
+        """Solve one step.
+
+        Args:
+            jacobian: task Jacobian ``(m, n)``.
+            task_velocity: desired task velocity ``(m,)``.
+
+        Returns:
+            Joint velocities, the weighted Jacobian's smallest singular value and
+            the damping used.
+
+        Raises:
+            ValueError: shapes do not match the solver's.
+        """
+        if jacobian.shape != self._shape or task_velocity.shape != self._shape[:1]:
+            raise ValueError(
+                f"expected a {self._shape} Jacobian and a ({self._shape[0]},) task "
+                f"velocity, got {jacobian.shape} and {task_velocity.shape}"
+            )
+        u, s, vt = np.linalg.svd(jacobian * self._scale, full_matrices=False)
+        # min(m, n) singular values, descending: the last is the smallest.
+        sigma_min = float(s[-1])
+        lam2 = 0.0
+        if sigma_min < self._epsilon:
+            lam2 = self._lambda_max2 * (1.0 - (sigma_min / self._epsilon) ** 2)
+        if lam2 > 0.0:
+            gains = s / (s * s + lam2)
+        else:
+            gains = np.divide(1.0, s, out=np.zeros_like(s), where=s > 1e-12)
+        qd_w = vt.T @ (gains * (u.T @ (self._sx * task_velocity)))
+        return WDLSSolution(
+            qd=self._sq_inv * qd_w, sigma_min=sigma_min, damping=lam2**0.5
+        )
+
+
 def wdls(
     jacobian: FloatArray,
     task_velocity: FloatArray,
@@ -87,7 +167,7 @@ def wdls(
     joint_weights: FloatArray | None = None,
     damping: DampingParams | None = None,
 ) -> WDLSSolution:
-    """Solve one weighted damped least-squares step.
+    """Solve one weighted damped least-squares step (see :class:`WDLSSolver`).
 
     Args:
         jacobian: task Jacobian ``(m, n)``.
@@ -109,27 +189,10 @@ def wdls(
     m, n = jac.shape
     if xd.shape != (m,):
         raise ValueError(f"task_velocity has shape {xd.shape}, expected ({m},)")
-    wx = np.ones(m) if task_weights is None else np.asarray(task_weights, float)
-    wq = np.ones(n) if joint_weights is None else np.asarray(joint_weights, float)
-    if wx.shape != (m,) or wq.shape != (n,):
-        raise ValueError(f"weights must have shapes ({m},) and ({n},)")
-    if np.any(wx <= 0.0) or np.any(wq <= 0.0):
-        raise ValueError("weights must be positive")
-    params = damping or DampingParams()
-    sx = np.sqrt(wx)
-    sq_inv = 1.0 / np.sqrt(wq)
-    jw = sx[:, None] * jac * sq_inv[None, :]
-    u, s, vt = np.linalg.svd(jw, full_matrices=False)
-    # min(m, n) singular values, descending: the last is the smallest.
-    sigma_min = float(s[-1])
-    lam2 = 0.0
-    if sigma_min < params.epsilon:
-        lam2 = params.lambda_max**2 * (1.0 - (sigma_min / params.epsilon) ** 2)
-    gains = s / (s * s + lam2) if lam2 > 0.0 else np.where(s > 1e-12, 1.0 / s, 0.0)
-    qd_w = vt.T @ (gains * (u.T @ (sx * xd)))
-    return WDLSSolution(
-        qd=sq_inv * qd_w, sigma_min=sigma_min, damping=float(np.sqrt(lam2))
+    solver = WDLSSolver(
+        m, n, task_weights=task_weights, joint_weights=joint_weights, damping=damping
     )
+    return solver.solve(jac, xd)
 
 
 def limit_joint_velocities(

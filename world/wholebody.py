@@ -31,8 +31,13 @@ from numpy.typing import NDArray
 
 from world.errors import WorldError
 from world.hsr import HSR
-from world.ik import DampingParams, capability, limit_joint_velocities, split_velocity
-from world.ik import wdls as wdls_solve
+from world.ik import (
+    DampingParams,
+    WDLSSolver,
+    capability,
+    limit_joint_velocities,
+    split_velocity,
+)
 from world.kinematics import HSRKinematics
 from world.linear_motion import min_jerk as _min_jerk
 from world.linear_motion import min_jerk_rate as _min_jerk_rate
@@ -99,10 +104,15 @@ class WholeBodyServer:
         self._joint_weights = np.array(
             [self.params.joint_weights.get(j, 1.0) for j in ARM_JOINTS]
         )
-        self._task_weights = np.asarray(self.params.task_weights, dtype=np.float64)
-        self._damping = DampingParams(
-            lambda_max=self.params.damping_lambda_max,
-            epsilon=self.params.damping_epsilon,
+        self._solver = WDLSSolver(
+            6,
+            len(ARM_JOINTS),
+            task_weights=np.asarray(self.params.task_weights, dtype=np.float64),
+            joint_weights=self._joint_weights,
+            damping=DampingParams(
+                lambda_max=self.params.damping_lambda_max,
+                epsilon=self.params.damping_epsilon,
+            ),
         )
         self._reach = ReachCheck(self._kin, self._limits)
         self._period = self.params.period_s
@@ -353,13 +363,7 @@ class WholeBodyServer:
             capability(sigma_min, p.sigma_low, p.sigma_high) if goal.use_base else 1.0
         )
         v_arm, v_base = split_velocity(velocity, m_cap)
-        solution = wdls_solve(
-            jac,
-            np.concatenate([v_arm, omega]),
-            task_weights=self._task_weights,
-            joint_weights=self._joint_weights,
-            damping=self._damping,
-        )
+        solution = self._solver.solve(jac, np.concatenate([v_arm, omega]))
         q_arm = np.array([positions[j] for j in ARM_JOINTS])
         qd = limit_joint_velocities(
             solution.qd,

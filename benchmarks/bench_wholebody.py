@@ -1,0 +1,218 @@
+"""The whole-body server's control tick against mink on the same model.
+
+Lucy's tick (``world.wholebody``): Pinocchio kinematics of the grasp point
+(configuration, pose, 6x5 arm Jacobian), the SVD for sigma_min, the WDLS solve
+and the m_cap split with joint limits. Beside it, in the same process, mink
+(PyPI ``mink``, a QP-based differential IK on MuJoCo) solves the same step: a
+frame task on ``grasp_point`` (position cost 1, orientation cost 0.1, the same
+weighting) on the same ``hsrb.xml``, with every non-arm DOF frozen, one control
+period (10 ms), solver daqp. Both start from the same 200 configurations around the
+dining pregrasp with the same target 5 cm ahead.
+
+Also timed: one full ``WholeBodyServer.update`` inside a running simulation (what a
+control tick costs the campaign).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from world import HSR, Sim
+from world.ik import DampingParams, capability, limit_joint_velocities, split_velocity
+from world.ik import wdls as wdls_solve
+from world.kinematics import HSRKinematics
+from world.linear_motion import LinearMotion
+from world.names import ARM_JOINTS, GRASP_SITE, HSRB_MJCF
+from world.rotations import rotation_error
+from world.wholebody import WholeBodyServer
+from world.wholebody_goals import ArmConfigurationGoal, FollowMotionGoal, GoalState
+
+N_CONFIGS = 200
+REPEATS = 5
+DT_S = 0.01
+PREGRASP = {
+    "arm_lift_joint": 0.186,
+    "arm_flex_joint": -0.5,
+    "arm_roll_joint": 0.0,
+    "wrist_flex_joint": -1.07,
+    "wrist_roll_joint": 0.0,
+}
+
+
+def _configs(rng: np.random.Generator) -> list[dict[str, float]]:
+    out = []
+    for _ in range(N_CONFIGS):
+        q = {j: v + float(rng.normal(0.0, 0.05)) for j, v in PREGRASP.items()}
+        q["arm_lift_joint"] = max(0.0, q["arm_lift_joint"])
+        out.append(q)
+    return out
+
+
+def _best_per_call(fn: Callable[[int], Any], n: int) -> float:
+    best = float("inf")
+    for _ in range(REPEATS):
+        start = time.perf_counter()
+        for i in range(n):
+            fn(i)
+        best = min(best, (time.perf_counter() - start) / n)
+    return best * 1e6  # [us]
+
+
+def _lucy(configs: list[dict[str, float]]) -> dict[str, float]:
+    kin = HSRKinematics()
+    damping = DampingParams(lambda_max=0.04, epsilon=0.04)
+    weights = np.array([1, 1, 1, 0.1, 0.1, 0.1], dtype=float)
+    lower = np.array([-np.inf] * 5)
+    upper = np.array([np.inf] * 5)
+    vmax = np.array([0.15, 1.0, 1.0, 1.0, 1.0])
+    qs = [kin.configuration(c) for c in configs]
+    poses = [kin.frame_pose(GRASP_SITE, q) for q in qs]
+    targets = [T[:3, 3] + np.array([0.05, 0.0, 0.0]) for T in poses]
+    jacs = [kin.frame_jacobian(GRASP_SITE, q, ARM_JOINTS) for q in qs]
+
+    def kinematics(i: int) -> None:
+        q = kin.configuration(configs[i])
+        kin.frame_pose(GRASP_SITE, q)
+        kin.frame_jacobian(GRASP_SITE, q, ARM_JOINTS)
+
+    def svd(i: int) -> None:
+        np.linalg.svd(jacs[i][:3], compute_uv=False)
+
+    def ik(i: int) -> None:
+        task = np.concatenate(
+            [
+                5.0 * (targets[i] - poses[i][:3, 3]),
+                rotation_error(poses[i][:3, :3], poses[i][:3, :3]),
+            ]
+        )
+        wdls_solve(jacs[i], task, task_weights=weights, damping=damping)
+
+    def split(i: int) -> None:
+        m_cap = capability(0.1, 0.06, 0.12)
+        split_velocity(targets[i] - poses[i][:3, 3], m_cap)
+        limit_joint_velocities(
+            np.zeros(5),
+            np.zeros(5),
+            lower=lower,
+            upper=upper,
+            velocity_limit=vmax,
+            dt_s=DT_S,
+        )
+
+    def full(i: int) -> None:
+        q = kin.configuration(configs[i])
+        T = kin.frame_pose(GRASP_SITE, q)
+        jac = kin.frame_jacobian(GRASP_SITE, q, ARM_JOINTS)
+        sigma = float(np.linalg.svd(jac[:3], compute_uv=False)[-1])
+        v_arm, _ = split_velocity(
+            5.0 * (targets[i] - T[:3, 3]), capability(sigma, 0.06, 0.12)
+        )
+        task = np.concatenate(
+            [v_arm, 2.0 * rotation_error(poses[i][:3, :3], T[:3, :3])]
+        )
+        qd = wdls_solve(jac, task, task_weights=weights, damping=damping).qd
+        limit_joint_velocities(
+            qd, np.zeros(5), lower=lower, upper=upper, velocity_limit=vmax, dt_s=DT_S
+        )
+
+    n = len(configs)
+    return {
+        "kinematics": _best_per_call(kinematics, n),
+        "svd": _best_per_call(svd, n),
+        "ik (wdls)": _best_per_call(ik, n),
+        "split + limits": _best_per_call(split, n),
+        "tick total": _best_per_call(full, n),
+    }
+
+
+def _mink(configs: list[dict[str, float]]) -> float:
+    import mink
+
+    model = mujoco.MjModel.from_xml_path(str(HSRB_MJCF))
+    arm_dofs = [int(model.jnt_dofadr[model.joint(j).id]) for j in ARM_JOINTS]
+    frozen = [d for d in range(model.nv) if d not in arm_dofs]
+    configuration = mink.Configuration(model)
+    task = mink.FrameTask(
+        GRASP_SITE, "site", position_cost=1.0, orientation_cost=0.1, lm_damping=1e-3
+    )
+    freeze = mink.DofFreezingTask(model, dof_indices=frozen)
+    qpos = []
+    for c in configs:
+        q = model.qpos0.copy()
+        for name, value in c.items():
+            q[model.jnt_qposadr[model.joint(name).id]] = value
+        qpos.append(q)
+    targets = []
+    for q in qpos:
+        configuration.update(q)
+        T = configuration.get_transform_frame_to_world(GRASP_SITE, "site")
+        targets.append(
+            mink.SE3.from_rotation_and_translation(
+                T.rotation(), T.translation() + np.array([0.05, 0.0, 0.0])
+            )
+        )
+
+    def step(i: int) -> None:
+        configuration.update(qpos[i])
+        task.set_target(targets[i])
+        mink.solve_ik(
+            configuration,
+            [task],
+            DT_S,
+            solver="daqp",
+            damping=1e-3,
+            constraints=[freeze],
+        )
+
+    return _best_per_call(step, len(configs))
+
+
+def _server_update() -> float:
+    sim = Sim.load("dining_table", "noodle_box")
+    hsr = HSR(sim)
+    server = WholeBodyServer(sim, hsr)
+    sim.reset(0)
+    server.send_goal(ArmConfigurationGoal(positions=PREGRASP, name="pregrasp"))
+    while server.state is GoalState.ACTIVE:
+        sim.advance(0.1)
+    assert server.feedback is not None
+    goal = server.feedback.executed_world + np.array([0.15, 0.0, -0.05])
+    server.send_goal(
+        FollowMotionGoal(motion=LinearMotion(), goal_world=goal, duration_s=4.0)
+    )
+    steps = round(server.period_s / sim.timestep_s)
+    times = []
+    while server.state is GoalState.ACTIVE:
+        sim.step(steps)
+        start = time.perf_counter()
+        server.update(sim.time_s)
+        times.append(time.perf_counter() - start)
+    sim.close()
+    return float(np.median(times) * 1e6)
+
+
+def main() -> None:
+    rng = np.random.default_rng(0)
+    configs = _configs(rng)
+    lucy = _lucy(configs)
+    mink_us = _mink(configs)
+    server_us = _server_update()
+    print(f"per control tick, best of {REPEATS} over {N_CONFIGS} configurations [us]")
+    print(f"{'piece':<28} {'lucy':>10}")
+    for name, value in lucy.items():
+        print(f"{name:<28} {value:>10.1f}")
+    print(f"{'mink solve_ik (daqp)':<28} {mink_us:>10.1f}")
+    print(
+        f"{'WholeBodyServer.update':<28} {server_us:>10.1f}   (median, running sim)"
+    )
+    print(f"ratio mink / lucy tick total: {mink_us / lucy['tick total']:.1f}x")
+    print(f"ratio mink / lucy server update: {mink_us / server_us:.2f}x")
+
+
+if __name__ == "__main__":
+    main()
