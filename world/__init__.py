@@ -45,7 +45,7 @@ from world.names import (
 from world.object_spec import ObjectSpec, available_objects, load_object_spec
 from world.placement import ObjectPlacement
 from world.readings import BasePose, FingerContactForces, JointState, RGBDFrame, Wrench
-from world.referee import Referee
+from world.referee import ObjectContacts, Referee, RefereeReport
 from world.robot_spec import RobotSpec, available_robots, load_robot_spec
 from world.scene import Scene, build_scene
 from world.scene_spec import SceneSpec, available_scenes, load_scene_spec
@@ -68,11 +68,13 @@ __all__ = (
     "HSRKinematics",
     "JointState",
     "MotionSource",
+    "ObjectContacts",
     "ObjectPlacement",
     "ObjectSpec",
     "PlacementError",
     "RGBDFrame",
     "Referee",
+    "RefereeReport",
     "ResetInfo",
     "RobotSpec",
     "Scene",
