@@ -13,7 +13,8 @@ its object file), posed by the referee's ``T_world_object``; only this benchmark
 reads the referee, perception never does. Printed: mean and 95th percentile of the
 3-D error, its mean x/z components (x points away from the robot, z up: the
 visible-surface bias), the ratio of the two estimators, and milliseconds per
-detection (the detect call only, rendering excluded).
+detection (the detect call only, rendering excluded); "miss" counts frames with
+no detection, "extra" detections that found more than the one object.
 """
 
 from __future__ import annotations
@@ -47,6 +48,7 @@ class _Errors:
     extent: NDArray[np.float64]
     ms: NDArray[np.float64]  # (n, 2): eq8, extent
     missed: int
+    extra: int  # detections that found more than the one object
 
 
 def _corners(p: Primitive) -> NDArray[np.float64]:
@@ -82,7 +84,7 @@ def measure(scene: str, obj: str, kinematics: HSRKinematics) -> _Errors:
     target = table_view_target(spec)
     errors: dict[str, list[NDArray[np.float64]]] = {"eq8": [], "extent": []}
     ms: list[list[float]] = []
-    missed = 0
+    missed = extra = 0
     with Sim.load(scene, obj) as sim:
         hsr, referee = HSR(sim), Referee(sim)
         centre = np.append(box_centre_in_object(sim.scene.obj), 1.0)
@@ -101,12 +103,14 @@ def measure(scene: str, obj: str, kinematics: HSRKinematics) -> _Errors:
                     missed += 1
                     continue
                 errors[name].append(result.position_world - truth)
+                extra += result.n_candidates > 1
             ms.append(row)
     return _Errors(
         eq8=np.array(errors["eq8"]).reshape(-1, 3),
         extent=np.array(errors["extent"]).reshape(-1, 3),
         ms=np.array(ms),
         missed=missed,
+        extra=extra,
     )
 
 
@@ -126,7 +130,7 @@ def main() -> None:
     header = (
         f"{'table':13s} {'object':15s} | {'eq8 mean':>8s} {'p95':>6s} {'x':>6s} "
         f"{'z':>6s} | {'extent':>8s} {'p95':>6s} {'x':>6s} {'z':>6s} | "
-        f"{'ratio':>5s} {'ms':>5s} miss"
+        f"{'ratio':>5s} {'ms':>5s} miss extra"
     )
     print("centroid error [mm] over", len(SEEDS), "placements; ratio = eq8 / extent")
     print(header)
@@ -140,7 +144,7 @@ def main() -> None:
             print(
                 f"{scene:13s} {obj:15s} | {a[0]:8.1f} {a[1]:6.1f} {a[2]:6.1f} "
                 f"{a[3]:6.1f} | {b[0]:8.1f} {b[1]:6.1f} {b[2]:6.1f} {b[3]:6.1f} | "
-                f"{a[0] / b[0]:5.1f} {r.ms.mean():5.1f} {r.missed}",
+                f"{a[0] / b[0]:5.1f} {r.ms.mean():5.1f} {r.missed:4d} {r.extra:5d}",
                 flush=True,
             )
     print("-" * len(header))
@@ -154,7 +158,7 @@ def main() -> None:
             f"{label:13s} {'(all objects)':15s} | {a[0]:8.1f} {a[1]:6.1f} "
             f"{a[2]:6.1f} {a[3]:6.1f} | {b[0]:8.1f} {b[1]:6.1f} {b[2]:6.1f} "
             f"{b[3]:6.1f} | {a[0] / b[0]:5.1f} {ms.mean():5.1f} "
-            f"{sum(r.missed for r in group)}"
+            f"{sum(r.missed for r in group):4d} {sum(r.extra for r in group):5d}"
         )
     ms_all = np.vstack([r.ms for r in everything])
     print(

@@ -86,7 +86,10 @@ class DemonstratorPath:
 
 def _interpolant(t: NDArray[np.float64], y: NDArray[np.float64]) -> BPoly:
     """Quintic Hermite interpolant of ``y`` (n, d): PCHIP slopes, at rest at ends."""
-    slopes = PchipInterpolator(t, y, axis=0).derivative()(t)
+    # PCHIP divides by the secant slopes; a flat stretch (a coordinate that stays
+    # put) gives 1/0 = inf on the way to its correct zero slope.
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        slopes = PchipInterpolator(t, y, axis=0).derivative()(t)
     slopes[0] = 0.0
     slopes[-1] = 0.0
     # BPoly wants, per breakpoint, the value and derivatives stacked along axis 1.

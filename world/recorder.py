@@ -275,7 +275,10 @@ def write_demonstration_csv(
         "TRUE PATH of the demonstrator (simulator ground truth), " if true_path else ""
     )
     meta = {
-        "description": spec.description or spec.name,
+        "description": (
+            f"{spec.description or spec.name} (recorded from {demo_file} by lucy "
+            "demo record)"
+        ),
         "frame": DEMO_FRAME,
         "recorded_from": demo_file,
         "recorder": f"lucy demo record (world/recorder.py), lucy {__version__}",

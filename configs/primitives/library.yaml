@@ -2,21 +2,26 @@
 # uses, chosen by context. The first rule whose `when` holds is used; a rule
 # without `when` always holds and comes last. Ranges are min <= value < max.
 #
-# Both primitives are learned from SYNTHETIC stand-in demonstrations
-# (configs/demos/synthetic/, see their provenance) until real ones are recorded.
+# Both primitives are learned from demonstrations recorded in simulation by
+# tracking an ArUco board with the head camera (configs/demos/grasp_*.yaml ->
+# grasp_*.csv -> sideways_grasp_*.yaml; docs/demonstrations.md). The synthetic
+# stand-ins they replace (grasp_dining.yaml, grasp_coffee.yaml, learned from
+# configs/demos/synthetic/) are no longer used here.
 schema_version: 1
 
 primitives:
   grasp_dining:
-    file: grasp_dining.yaml
+    file: sideways_grasp_dining.yaml
     description: >-
       Sideways grasp approach recorded at the dining table (top 0.74 m): forward,
-      high over the edge, then slightly down and level (concave).
+      high over the edge, then down and level onto the object (concave).
+      Demonstration: configs/demos/grasp_dining.yaml.
   grasp_coffee:
-    file: grasp_coffee.yaml
+    file: sideways_grasp_coffee.yaml
     description: >-
       Sideways grasp approach for low surfaces such as the coffee table (top
-      0.42 m): down early, then forward level (convex).
+      0.42 m): down early, then forward level onto the object (convex).
+      Demonstration: configs/demos/grasp_coffee.yaml.
 
 skills:
   # The paper used one primitive per surface and a lower pregrasp for objects

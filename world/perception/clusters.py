@@ -42,7 +42,9 @@ class ClusterSettings:
         depth_jump_m: neighbouring pixels further apart than this in depth are not
             connected [m].
         merge_distance_m: components whose points come this close are one object
-            [m].
+            [m]: the depth cut separates thin parts seen against their own body
+            (a mug's handle, 2 cm away in the grid); objects standing closer than
+            this are taken as one.
         min_points: fewest grid points of an object.
     """
 
@@ -52,7 +54,7 @@ class ClusterSettings:
     max_height_m: float = 0.45
     support_margin_m: float = 0.03
     depth_jump_m: float = 0.03
-    merge_distance_m: float = 0.012
+    merge_distance_m: float = 0.025
     min_points: int = 25
 
     def __post_init__(self) -> None:

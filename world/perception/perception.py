@@ -189,12 +189,10 @@ class Perception:
             return NotDetected(
                 reason=NotDetectedReason.TARGET_NOT_FOUND,
                 message=(
-                    f"none of {len(seg.candidates)} object(s) on the surface looks "
-                    f"like {target!r} (best cost {cost:.2f} > "
+                    f"none of {len(seg.candidates)} object(s) on the surface is "
+                    f"identified as {target!r} (its lowest cost {cost:.2f}; a match "
+                    f"needs the lowest cost of all objects and at most "
                     f"{self._params.max_match_cost})"
-                    if label is not None
-                    else f"none of {len(seg.candidates)} object(s) looks like "
-                    f"{target!r}"
                 ),
                 time_s=frame.time_s,
                 target=target,
@@ -225,8 +223,7 @@ class Perception:
             if label == target and cost < best[1]:
                 best = (c, cost)
         if best[0] is None or best[1] > self._params.max_match_cost:
-            lowest = min(wanted.cost(f) for *_, f in labelled)
-            return None, target, lowest
+            return None, target, min(wanted.cost(f) for *_, f in labelled)
         return best[0], target, best[1]
 
     def _detection(
