@@ -313,7 +313,9 @@ class Sim:
         """Move joints instantly (scenario setup and tests), servo set points too.
 
         Base joints (``odom_x``, ``odom_y``, ``odom_t``), arm, head and
-        ``hand_motor_joint`` may be given; the torso and fingers follow.
+        ``hand_motor_joint`` may be given; the torso and fingers follow. Every servo
+        set point moves to its joint, so the robot holds the new pose; a driver
+        that still has a position goal will move towards it again.
         """
         d = self._data
         for name, value in positions.items():
@@ -321,6 +323,8 @@ class Sim:
             d.qvel[self._index.qvel_adr(name)] = 0.0
         self._apply_couplings()
         self._sync_servos()
+        if GRIPPER_JOINT in positions:
+            d.ctrl[self._index.actuator_id(GRIPPER_JOINT)] = positions[GRIPPER_JOINT]
         mujoco.mj_forward(self._model, d)
 
     def _put_robot_at_start(self) -> None:
