@@ -50,6 +50,7 @@ from world.sim import Sim
 __all__ = (
     "CSV_COLUMNS",
     "DEMO_FRAME",
+    "R_SITE_GRASP",
     "RecorderParams",
     "Recording",
     "pose_to_xyzrpy",
@@ -61,6 +62,15 @@ __all__ = (
 CSV_COLUMNS: tuple[str, ...] = ("t", "x", "y", "z", "roll", "pitch", "yaw")
 #: Frame of the recorded poses: the robot's base on the floor.
 DEMO_FRAME = "base_footprint"
+#: Orientation of the demonstrated grasp frame in the model's ``grasp_point`` site
+#: frame: the grasp frame's x axis is the site's z (the approach direction), its z
+#: axis the site's x. At the sideways pregrasp configurations the grasp frame is
+#: aligned with ``base_footprint`` (roll = pitch = yaw = 0), far from the Euler
+#: angles' singularity at pitch +-90 deg.
+R_SITE_GRASP: NDArray[np.float64] = np.array(
+    [[0.0, 0.0, 1.0], [0.0, -1.0, 0.0], [1.0, 0.0, 0.0]]
+)
+R_SITE_GRASP.setflags(write=False)
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)

@@ -14,18 +14,21 @@ from world.perception import (
     HISTOGRAM_BINS,
     AppearanceFeatures,
     AppearanceModel,
+    ClusterSettings,
     NotDetected,
     NotDetectedReason,
     Perception,
     PerceptionParams,
     Plane,
     PlaneSearch,
+    PointCloud,
     find_support_plane,
     fit_oriented_box,
     head_angles_to_look_at,
     learn_appearance,
     point_cloud,
 )
+from world.perception.clusters import cluster_objects
 from world.readings import RGBDFrame
 
 #: Back-projection is exact up to float32 depth: 1e-6 m at 1 m.
@@ -212,3 +215,36 @@ def test_look_at_puts_the_target_on_the_optical_axis(kin: HSRKinematics) -> None
         kin, joints, [1.0, 0.3, 0.0], tilt_limits_rad=(-0.2, 0.2)
     )
     assert clipped.tilt_rad == pytest.approx(-0.2) and clipped.off_axis_rad > 0.3
+
+
+def _cloud(depth: np.ndarray) -> PointCloud:
+    return point_cloud(_frame(depth), stride=1)
+
+
+def test_clusters_split_at_depth_jumps_and_merge_close_parts() -> None:
+    depth = np.full((40, 60), 3.0)
+    depth[10:30, 10:30] = 1.00  # a near object
+    depth[12:28, 30:45] = 1.20  # another, right behind it and touching in the image
+    depth[5:8, 50:53] = 1.50  # a speck-sized third: too few points
+    mask = depth < 2.0
+    settings = ClusterSettings(min_points=20, merge_distance_m=0.01)
+    groups = cluster_objects(_cloud(depth), mask, settings)
+    assert [g.size for g in groups] == [400, 240]
+    # A part that is cut off in depth but within merge_distance of the body joins it.
+    depth[30:33, 10:30] = 1.035  # 3.5 cm behind: cut by the 3 cm jump ...
+    mask = depth < 2.0
+    joined = cluster_objects(
+        _cloud(depth), mask, ClusterSettings(min_points=20, merge_distance_m=0.04)
+    )
+    assert [g.size for g in joined] == [460, 240]  # ... merged back (gap 3.5 cm)
+
+
+def test_a_sliver_touching_a_large_object_in_the_image_is_part_of_it() -> None:
+    depth = np.full((40, 60), 3.0)
+    depth[5:35, 10:30] = 1.00  # a box's front face, 600 points
+    depth[5:35, 30] = np.linspace(1.05, 1.20, 30)  # its side seen edge-on: one column
+    mask = depth < 2.0
+    settings = ClusterSettings(min_points=10, merge_distance_m=0.01)
+    assert [g.size for g in cluster_objects(_cloud(depth), mask, settings)] == [630]
+    apart = ClusterSettings(min_points=10, merge_distance_m=0.01, fragment_fraction=0.0)
+    assert [g.size for g in cluster_objects(_cloud(depth), mask, apart)] == [600, 30]

@@ -15,10 +15,16 @@ from scipy.spatial.transform import Rotation
 from common import ConfigError, configs_dir
 from executive.cli import main
 from primitives import load_demonstration
+from world import HSRKinematics, load_robot_spec
 from world.demonstrator_board import MarkerBoard
 from world.demonstrator_path import DemonstratorPath
 from world.demonstrator_spec import BoardSpec, WaypointSpec, load_demo_spec
-from world.recorder import Recording, pose_to_xyzrpy, write_demonstration_csv
+from world.recorder import (
+    R_SITE_GRASP,
+    Recording,
+    pose_to_xyzrpy,
+    write_demonstration_csv,
+)
 
 #: A board drawn into a 640 x 480 image at 0.5 m is located to 1 mm and 0.3 deg
 #: (sub-pixel corners on a sharp, noise-free image).
@@ -229,3 +235,14 @@ def test_csv_is_a_demonstration_primitives_can_read(tmp_path: Path) -> None:
     assert "configs/demos/grasp_dining.yaml" in demo.metadata["description"]
     assert "22 taken, 20 with the board, 2 skipped" in demo.metadata["frames"]
     assert np.allclose(demo.y, recording.samples(), atol=1e-6)
+
+
+def test_grasp_frame_is_level_at_the_sideways_pregrasps(kin: HSRKinematics) -> None:
+    robot = load_robot_spec("hsrb")
+    for name in ("pregrasp_dining_table", "pregrasp_coffee_table"):
+        q = kin.configuration(dict(robot.configuration(name)))
+        R_base_site = kin.frame_pose("grasp_point", q)[:3, :3]
+        T = np.eye(4)
+        T[:3, :3] = R_base_site @ R_SITE_GRASP
+        rpy = pose_to_xyzrpy(T)[0, 3:]
+        assert np.max(np.abs(rpy)) < math.radians(1.0), (name, np.degrees(rpy))

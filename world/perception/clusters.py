@@ -3,11 +3,13 @@
 A grid pixel belongs to an object when its point lies between ``min_height_m`` and
 ``max_height_m`` above the supporting plane and over the support's extent (the
 convex hull of the plane's inliers, grown by ``support_margin_m``, rasterised on a
-top-down grid). Pixels are grouped into connected components of the image
-(``cv2.connectedComponentsWithStats``, 8-connected), after removing pixels at depth
-jumps so that objects that overlap in the image separate; components closer than
-``merge_distance_m`` in space are joined again (a cup's rim and its inner wall), and
-components with fewer than ``min_points`` points are dropped.
+top-down grid). Pixels are grouped into connected components of the image grid
+(8-connected, ``scipy.sparse.csgraph.connected_components``) in which two
+neighbouring pixels are connected only if their depths differ by at most
+``depth_jump_m``, so that objects overlapping in the image separate; components
+closer than ``merge_distance_m`` in space are joined again (a cup's rim and its inner
+wall, a mug's handle seen against its body), and components with fewer than
+``min_points`` points are dropped.
 """
 
 from __future__ import annotations
@@ -17,6 +19,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 from numpy.typing import NDArray
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from common import SPEC_CONFIG
@@ -40,11 +44,17 @@ class ClusterSettings:
         support_margin_m: how far beyond the support's visible extent an object
             point may lie [m].
         depth_jump_m: neighbouring pixels further apart than this in depth are not
-            connected [m].
+            connected [m] (a surface seen at a grazing angle changes by ~1 cm per
+            grid pixel at 1 m).
         merge_distance_m: components whose points come this close are one object
             [m]: the depth cut separates thin parts seen against their own body
             (a mug's handle, 2 cm away in the grid); objects standing closer than
             this are taken as one.
+        fragment_fraction: a component with fewer points than this share of a
+            larger one ...
+        fragment_distance_m: ... and within this distance of it [m] is a part of
+            it (the top of a tall box seen edge-on breaks into rows, a mug's handle
+            may show only its far bar).
         min_points: fewest grid points of an object.
     """
 
@@ -55,6 +65,8 @@ class ClusterSettings:
     support_margin_m: float = 0.03
     depth_jump_m: float = 0.03
     merge_distance_m: float = 0.025
+    fragment_fraction: float = 0.1
+    fragment_distance_m: float = 0.06
     min_points: int = 25
 
     def __post_init__(self) -> None:
@@ -62,6 +74,8 @@ class ClusterSettings:
             raise ValueError("need 0 <= min_height_m < max_height_m")
         if min(self.support_margin_m, self.depth_jump_m, self.merge_distance_m) < 0:
             raise ValueError("margins and distances must be >= 0")
+        if not 0.0 <= self.fragment_fraction < 1.0 or self.fragment_distance_m < 0:
+            raise ValueError("0 <= fragment_fraction < 1 and fragment_distance_m >= 0")
         if self.min_points < 1:
             raise ValueError("min_points must be >= 1")
 
@@ -136,32 +150,49 @@ def cluster_objects(
         largest object first (ties by the smallest index, so the order is
         deterministic).
     """
-    keep = mask & ~_depth_edges(cloud.depth_m, settings.depth_jump_m)
-    count, labels = cv2.connectedComponents(keep.astype(np.uint8), connectivity=8)
-    flat = labels.ravel()
-    groups = [np.flatnonzero(flat == k) for k in range(1, count)]
-    groups = [g for g in groups if g.size > 0]
-    groups = _merge_close(groups, cloud.points_world.reshape(-1, 3), settings)
+    groups = _components(mask, cloud.depth_m, settings.depth_jump_m)
+    # Specks (a few pixels along a silhouette) cannot make an object; leaving them
+    # out before the pairwise merge keeps it cheap.
+    groups = [g for g in groups if g.size >= max(3, settings.min_points // 5)]
+    points = cloud.points_world.reshape(-1, 3)
+    groups = _merge_close(groups, points, settings)
+    groups = _absorb_fragments(groups, points, mask.shape, settings)
     groups = [g for g in groups if g.size >= settings.min_points]
     groups.sort(key=lambda g: (-g.size, int(g[0])))
     return groups
 
 
-def _depth_edges(depth: NDArray[np.float32], jump_m: float) -> NDArray[np.bool_]:
-    """Far sides of depth jumps above ``jump_m`` between 4-neighbours."""
+#: Neighbour offsets (row, column) of 8-connectivity, each pair once.
+_NEIGHBOURS = ((0, 1), (1, 0), (1, 1), (1, -1))
+
+
+def _components(
+    mask: NDArray[np.bool_], depth: NDArray[np.float32], jump_m: float
+) -> list[NDArray[np.intp]]:
+    """Connected components of ``mask`` whose neighbours differ by <= ``jump_m``."""
+    rows, cols = mask.shape
+    index = np.arange(rows * cols).reshape(rows, cols)
     d = depth.astype(np.float64)
-    edge = np.zeros(d.shape, dtype=bool)
-    dx = np.abs(np.diff(d, axis=1)) > jump_m
-    dy = np.abs(np.diff(d, axis=0)) > jump_m
-    # Cut on the far side of each jump: the near object keeps its silhouette,
-    # what lies behind it loses a one-pixel border.
-    near_left = d[:, :-1] < d[:, 1:]
-    edge[:, 1:] |= dx & near_left
-    edge[:, :-1] |= dx & ~near_left
-    near_up = d[:-1, :] < d[1:, :]
-    edge[1:, :] |= dy & near_up
-    edge[:-1, :] |= dy & ~near_up
-    return edge
+    heads, tails = [], []
+    for dr, dc in _NEIGHBOURS:
+        c0, c1 = max(0, -dc), cols - max(0, dc)
+        a = (slice(0, rows - dr), slice(c0, c1))
+        b = (slice(dr, rows), slice(c0 + dc, c1 + dc))
+        linked = mask[a] & mask[b] & (np.abs(d[a] - d[b]) <= jump_m)
+        heads.append(index[a][linked])
+        tails.append(index[b][linked])
+    head, tail = np.concatenate(heads), np.concatenate(tails)
+    graph = coo_matrix(
+        (np.ones(head.size, dtype=np.int8), (head, tail)), shape=(rows * cols,) * 2
+    )
+    _, labels = connected_components(graph, directed=False)
+    members = np.flatnonzero(mask.ravel())
+    if members.size == 0:
+        return []
+    order = np.argsort(labels[members], kind="stable")
+    sorted_members = members[order]
+    cuts = np.flatnonzero(np.diff(labels[members][order])) + 1
+    return list(np.split(sorted_members, cuts))
 
 
 def _merge_close(
@@ -192,3 +223,52 @@ def _merge_close(
     for i, g in enumerate(groups):
         merged.setdefault(root(i), []).append(g)
     return [np.sort(np.concatenate(parts)) for parts in merged.values()]
+
+
+def _absorb_fragments(
+    groups: list[NDArray[np.intp]],
+    points: NDArray[np.float64],
+    shape: tuple[int, int],
+    settings: ClusterSettings,
+) -> list[NDArray[np.intp]]:
+    """Join each small component to a much larger one it touches, repeatedly.
+
+    A component is a fragment of another when it has fewer than
+    ``fragment_fraction`` of its points and either touches it in the image (a
+    surface seen edge-on, whose pixels jump in depth) or comes within
+    ``fragment_distance_m`` of it in space; the grown component may then take
+    further fragments.
+    """
+    if len(groups) < 2 or settings.fragment_fraction <= 0.0:
+        return groups
+    groups = sorted(groups, key=lambda g: (-g.size, int(g[0])))
+    i = 0
+    while i < len(groups):
+        tree = cKDTree(points[groups[i]])
+        near = _grown(groups[i], shape)
+        j = i + 1
+        while j < len(groups):
+            small = groups[j]
+            if small.size < settings.fragment_fraction * groups[i].size:
+                touches = bool(np.any(near[small]))
+                if not touches:
+                    d, _ = tree.query(points[small], k=1)
+                    touches = float(np.min(d)) <= settings.fragment_distance_m
+                if touches:
+                    groups[i] = np.sort(np.concatenate([groups[i], small]))
+                    del groups[j]
+                    tree = cKDTree(points[groups[i]])
+                    near = _grown(groups[i], shape)
+                    j = i + 1  # the grown component may reach fragments passed over
+                    continue
+            j += 1
+        i += 1
+    return groups
+
+
+def _grown(group: NDArray[np.intp], shape: tuple[int, int]) -> NDArray[np.bool_]:
+    """Flat mask of a group's pixels and their 8-neighbours on the grid."""
+    mask = np.zeros(shape, dtype=np.uint8)
+    mask.ravel()[group] = 1
+    grown = cv2.dilate(mask, np.ones((3, 3), np.uint8))
+    return np.asarray(grown.ravel() > 0)

@@ -21,6 +21,9 @@ from common import SPEC_CONFIG
 __all__ = ("Plane", "PlaneSearch", "find_support_plane", "ransac_plane")
 
 _UP = np.array([0.0, 0.0, 1.0])
+#: Inliers used by the least-squares refit (every k-th one): enough that the
+#: normal's error is far below the inlier band's.
+_FIT_POINTS = 5000
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -134,9 +137,14 @@ def _refine(
         if np.count_nonzero(inliers) < 3:
             break
         members = points[inliers]
+        # A regular subsample of the inliers is as good a fit and much cheaper.
+        members = members[:: max(1, members.shape[0] // _FIT_POINTS)]
         centre = members.mean(axis=0)
-        _, _, vt = np.linalg.svd(members - centre, full_matrices=False)
-        normal = vt[2] * (1.0 if vt[2][2] >= 0.0 else -1.0)
+        spread = members - centre
+        # The normal is the eigenvector of the 3 x 3 scatter matrix with the
+        # smallest eigenvalue (as the SVD of the points would give, 10x cheaper).
+        _, vectors = np.linalg.eigh(spread.T @ spread)
+        normal = vectors[:, 0] * (1.0 if vectors[2, 0] >= 0.0 else -1.0)
         offset = float(normal @ centre)
         inliers = np.abs(points @ normal - offset) <= tol
     residual = points[inliers] @ normal - offset
