@@ -161,7 +161,7 @@ class DemoSpec:
         robot: the robot file.
         look_at_m: the point in ``base_footprint`` the head looks at while
             recording [m].
-        rate_hz: camera frame rate [Hz].
+        rate_hz: camera frame rate [Hz], 1 to 100 (and at most the physics rate).
         seed: seeds the scene reset.
         board: the marker board the demonstrator holds.
         board_in_grasp: pose of the board frame in the grasp frame (the board's
@@ -187,8 +187,8 @@ class DemoSpec:
     path: tuple[WaypointSpec, ...]
 
     def __post_init__(self) -> None:
-        if not 1.0 <= self.rate_hz <= 240.0:
-            raise ValueError("rate_hz must be in [1, 240]")
+        if not 1.0 <= self.rate_hz <= 100.0:
+            raise ValueError("rate_hz must be in [1, 100] (a camera's frame rate)")
 
     @property
     def duration_s(self) -> float:

@@ -41,6 +41,7 @@ from common import __version__
 from world.demonstrator import Demonstrator, build_demo_scene
 from world.demonstrator_board import MarkerBoard
 from world.demonstrator_spec import DemoSpec
+from world.errors import WorldConfigError
 from world.hsr import HSR
 from world.kinematics import HSRKinematics
 from world.perception.gaze import look_at
@@ -193,6 +194,7 @@ def record_demonstration(
     Raises:
         UnknownNameError: the file names an unknown scene, object or robot.
         PlacementError: the context object's placement interpenetrates.
+        WorldConfigError: ``rate_hz`` is above the physics rate.
     """
     params = params or RecorderParams()
     board = MarkerBoard(
@@ -207,6 +209,12 @@ def record_demonstration(
         yaw_rad=math.radians(p.yaw_deg),
     )
     with Sim(build_demo_scene(spec, board)) as sim:
+        if spec.rate_hz * sim.timestep_s > 1.0:
+            raise WorldConfigError(
+                f"rate_hz {spec.rate_hz:g} is above the physics rate "
+                f"{1.0 / sim.timestep_s:g} Hz of scene {spec.scene!r}",
+                fix="Lower rate_hz in the demonstration file",
+            )
         hsr = HSR(sim)
         sim.reset(spec.seed, placement=placement)
         T_world_base0 = hsr.base_pose().T_world_base

@@ -143,3 +143,20 @@ def test_frames_without_the_board_are_skipped_and_counted(
     # The board is seen first, then lost: the skipped frames are the late ones.
     assert recording.t_s.max() < recording.skipped_times_s.min()
     assert recording.position_rms_m() < POSITION_RMS_TOL_M
+
+
+def _bulge(name: str) -> float:
+    """Largest height of the primitive's x-z path above its start-goal chord [m]."""
+    dmp = PrimitiveLibrary.load(default_library_path()).primitive(name)
+    y = dmp.rollout(dt=0.01).y
+    x, z = y[:, 0], y[:, 2]
+    chord = z[0] + (z[-1] - z[0]) * (x - x[0]) / (x[-1] - x[0])
+    above, below = float(np.max(z - chord)), float(np.min(z - chord))
+    return above if above > -below else below
+
+
+def test_dining_primitive_is_concave_and_coffee_primitive_convex() -> None:
+    # The paper's two approaches: over the table edge then down (above the
+    # chord), and down early then level (below it), by several centimetres.
+    assert _bulge("grasp_dining") > 0.02
+    assert _bulge("grasp_coffee") < -0.02
