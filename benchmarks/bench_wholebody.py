@@ -207,9 +207,7 @@ def main() -> None:
     for name, value in lucy.items():
         print(f"{name:<28} {value:>10.1f}")
     print(f"{'mink solve_ik (daqp)':<28} {mink_us:>10.1f}")
-    print(
-        f"{'WholeBodyServer.update':<28} {server_us:>10.1f}   (median, running sim)"
-    )
+    print(f"{'WholeBodyServer.update':<28} {server_us:>10.1f}   (median, running sim)")
     print(f"ratio mink / lucy tick total: {mink_us / lucy['tick total']:.1f}x")
     print(f"ratio mink / lucy server update: {mink_us / server_us:.2f}x")
 

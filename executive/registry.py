@@ -107,10 +107,28 @@ class SkillRegistry:
 def default_registry() -> SkillRegistry:
     """Return the registry of every skill Lucy ships.
 
-    The robot skills (detect, align, pregrasp, grasp, place, retreat, and the
-    conditions) are added here as they land in ``skills/``.
-
     Returns:
-        A new registry (currently empty).
+        A new registry: detect, align, pregrasp, grasp, retreat, place_target,
+        place and the condition object_held.
     """
-    return SkillRegistry({})
+    from skills.align import Align
+    from skills.detect import Detect
+    from skills.grasp import Grasp
+    from skills.object_held import ObjectHeld
+    from skills.place import Place
+    from skills.place_target import PlaceTarget
+    from skills.pregrasp import Pregrasp
+    from skills.retreat import Retreat
+
+    return SkillRegistry(
+        {
+            "detect": Detect,
+            "align": Align,
+            "pregrasp": Pregrasp,
+            "grasp": Grasp,
+            "retreat": Retreat,
+            "object_held": ObjectHeld,
+            "place_target": PlaceTarget,
+            "place": Place,
+        }
+    )

@@ -253,6 +253,8 @@ class TreeSpec:
         args: the arguments the tree was loaded with, defaults applied.
         root: the root node.
         files: every file read, the root first, then includes in order.
+        success: what the referee checks after a run: ``held`` (the object stays
+            in the gripper) or ``placed`` (it stands where it was put).
     """
 
     name: str
@@ -260,6 +262,7 @@ class TreeSpec:
     args: Mapping[str, ArgValue]
     root: NodeSpec
     files: tuple[Path, ...]
+    success: str = "held"
 
 
 def children_of(spec: NodeSpec) -> tuple[NodeSpec, ...]:

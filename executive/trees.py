@@ -60,10 +60,18 @@ from executive.tree_spec import (
 )
 from skills.keys import is_valid_key
 
-__all__ = ("NODE_KINDS", "TREE_KEYS", "load_tree", "validate_data_flow")
+__all__ = (
+    "NODE_KINDS",
+    "SUCCESS_CRITERIA",
+    "TREE_KEYS",
+    "load_tree",
+    "validate_data_flow",
+)
 
 #: Top-level keys of a tree file.
-TREE_KEYS: tuple[str, ...] = ("name", "description", "args", "root")
+TREE_KEYS: tuple[str, ...] = ("name", "description", "args", "success", "root")
+#: What the referee checks after a run (``success:``; only the root file's counts).
+SUCCESS_CRITERIA: tuple[str, ...] = ("held", "placed")
 
 _COMPOSITES = ("sequence", "selector", "parallel")
 _DECORATORS = tuple(kind.value for kind in DecoratorKind)
@@ -125,13 +133,14 @@ def load_tree(
     """
     loader = _Loader(registry)
     source = Path(path)
-    name, bound, root = loader.load_file(source, dict(args or {}), (), None)
+    name, bound, root, success = loader.load_file(source, dict(args or {}), (), None)
     spec = TreeSpec(
         name=name,
         source=source,
         args=MappingProxyType(bound),
         root=root,
         files=tuple(loader.files),
+        success=success,
     )
     validate_data_flow(spec, provided_keys=provided_keys)
     return spec
@@ -192,8 +201,12 @@ class _Loader:
         given: dict[str, ArgValue],
         stack: tuple[Path, ...],
         site: tuple[Location, Any] | None,
-    ) -> tuple[str, dict[str, ArgValue], NodeSpec]:
-        """Parse a file; ``site`` is the including node's location and raw args."""
+    ) -> tuple[str, dict[str, ArgValue], NodeSpec, str]:
+        """Parse a file; ``site`` is the including node's location and raw args.
+
+        Returns:
+            The tree's name, bound arguments, root node and success criterion.
+        """
         resolved = path.resolve()
         if resolved in stack:
             assert site is not None  # the root file cannot already be on the stack
@@ -224,7 +237,16 @@ class _Loader:
         bound = _bind_args(declared, given, path, data, site)
         scope = _Scope(source=path, args=bound, stack=(*stack, resolved))
         root = self.node(data["root"], scope, line_of(data, ("root",)))
-        return name, bound, root
+        success = data.get("success", SUCCESS_CRITERIA[0])
+        if success not in SUCCESS_CRITERIA:
+            raise TreeValueError(
+                f"unknown success criterion {success!r}",
+                name=str(success),
+                source=path,
+                line=line_of(data, ("success",)),
+                choices=SUCCESS_CRITERIA,
+            )
+        return name, bound, root, str(success)
 
     # ------------------------------------------------------------ nodes
 
@@ -609,7 +631,7 @@ class _Loader:
             given[str(arg)] = _scalar_arg(
                 value, str(arg), scope.source, line_of(args_raw, (arg,))
             )
-        _, _, root = self.load_file(target, given, scope.stack, (where, args_raw))
+        _, _, root, _ = self.load_file(target, given, scope.stack, (where, args_raw))
         if "name" in raw:
             name = _name(
                 _sub(raw["name"], scope, raw, "name"),

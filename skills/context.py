@@ -12,7 +12,13 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-__all__ = ("Clock", "SkillContext")
+from primitives import PrimitiveLibrary
+from skills.errors import SkillSetupError
+from world import HSR, HSRKinematics
+from world.perception import Perception
+from world.wholebody import WholeBodyServer
+
+__all__ = ("Clock", "RobotHandles", "SkillContext")
 
 
 @runtime_checkable
@@ -22,6 +28,27 @@ class Clock(Protocol):
     def now(self) -> float:
         """Return the current sim time [s]; constant within one tick."""
         ...
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class RobotHandles:
+    """What a robot skill acts and senses through; never the referee.
+
+    Attributes:
+        hsr: the robot interface (joint states, odometry, camera, gripper, contact
+            sensing; base, arm, head and gripper commands).
+        server: the whole-body action server (motions, arm configurations, base
+            poses).
+        perception: object detection from head RGB-D frames.
+        library: the primitive library (skill -> primitive by context).
+        kinematics: the robot's own kinematic model (head gaze, grasp frames).
+    """
+
+    hsr: HSR
+    server: WholeBodyServer
+    perception: Perception
+    library: PrimitiveLibrary
+    kinematics: HSRKinematics
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -37,15 +64,26 @@ class SkillContext:
             (``executive.runner.SimClock``).
         rng: the run's random generator, seeded from the scenario; the only source
             of randomness a skill may use.
-
-    Extending: the world handles (the HSR interface, the whole-body server,
-    perception, the primitive library) are added below as further fields once
-    ``world/`` provides them, typed with their classes (imported under
-    ``TYPE_CHECKING`` where a cycle threatens). Tests and the executive build
-    contexts in one place each (``tests/skills/fakes.py:make_context`` and the run
-    command), so a new field is one edit there.
+        robot: the robot's handles, or ``None`` for trees without robot skills
+            (tree machinery tests); robot skills take them with :meth:`require_robot`
+            in ``on_setup``, so a missing robot fails before the first tick.
     """
 
     clock: Clock
     rng: np.random.Generator
-    # World handles go here (hsr, server, perception, library) when world/ exists.
+    robot: RobotHandles | None = None
+
+    def require_robot(self, skill: str) -> RobotHandles:
+        """The robot handles, for a skill that needs them.
+
+        Args:
+            skill: the asking node's name, for the message.
+
+        Raises:
+            SkillSetupError: the context has no robot.
+        """
+        if self.robot is None:
+            raise SkillSetupError(
+                skill, "needs the robot (SkillContext(robot=RobotHandles(...)))"
+            )
+        return self.robot

@@ -14,13 +14,17 @@ from __future__ import annotations
 
 import re
 
-__all__ = ("KEY_PATTERN", "TARGET_POSE", "is_valid_key")
+__all__ = ("GRASP_WIDTH", "KEY_PATTERN", "PLACE_TARGET", "TARGET_POSE", "is_valid_key")
 
 #: What a blackboard key name looks like.
 KEY_PATTERN = re.compile(r"[a-z][a-z0-9_]*(/[a-z][a-z0-9_]*)*")
 
 #: The detected pose of the object to manipulate (written by detection).
 TARGET_POSE = "target_pose"
+#: The gripper opening measured once the grasp closed [m] (written by grasp).
+GRASP_WIDTH = "grasp_width"
+#: Where to put the held object down (written by place_target, read by place).
+PLACE_TARGET = "place_target"
 
 
 def is_valid_key(name: str) -> bool:

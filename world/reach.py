@@ -29,6 +29,14 @@ FloatArray = NDArray[np.float64]
 _ORIENTATION_WEIGHT = 0.1
 #: Iteration step as a fraction of the full correction (a damped Newton step).
 _STEP = 0.5
+#: Extra starting points when the search from the current configuration fails: the
+#: arm cannot pass from elbow-up (arm above the shoulder) to elbow-down (tipped
+#: past horizontal, for low tables) without crossing the stretched singularity,
+#: where the iteration stalls, so each branch gets a seed of its own.
+_SEEDS: tuple[dict[str, float], ...] = (
+    {"arm_lift_joint": 0.2, "arm_flex_joint": -0.3, "wrist_flex_joint": -1.27},
+    {"arm_lift_joint": 0.4, "arm_flex_joint": -2.2, "wrist_flex_joint": 0.63},
+)
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -88,6 +96,31 @@ class ReachCheck:
         Returns:
             Whether it is reachable, the remaining error and the solution.
         """
+        best: ReachResult | None = None
+        for seed in ({}, *_SEEDS):
+            result = self._search(
+                {**positions, **seed},
+                goal_world,
+                orientation_world=orientation_world,
+                use_base=use_base,
+                tolerance_m=tolerance_m,
+            )
+            if result.reachable:
+                return result
+            if best is None or result.error_m < best.error_m:
+                best = result
+        assert best is not None
+        return best
+
+    def _search(
+        self,
+        positions: Mapping[str, float],
+        goal_world: FloatArray,
+        *,
+        orientation_world: FloatArray | None,
+        use_base: bool,
+        tolerance_m: float,
+    ) -> ReachResult:
         state = dict(positions)
         joints: Sequence[str] = (
             (*BASE_JOINTS[:2], *ARM_JOINTS) if use_base else tuple(ARM_JOINTS)

@@ -10,13 +10,14 @@ the model.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from common import SPEC_CONFIG, configs_dir, line_of, load_yaml, parse_spec
 from world.errors import UnknownNameError, WorldConfigError
 from world.names import ARM_JOINTS, GRIPPER_JOINT, HEAD_JOINTS, SERVO_JOINTS
+from world.wholebody_params import WholeBodyParams
 
 __all__ = (
     "BaseLimitsSpec",
@@ -134,6 +135,7 @@ class RobotSpec:
         camera: head camera intrinsics and depth range.
         configurations: named joint configurations (arm, head, gripper joints in
             [m] or [rad]), e.g. ``neutral``, ``go``, ``pregrasp_dining_table``.
+        wholebody: the whole-body server's parameters (sigma_l, sigma_h, gains).
     """
 
     __pydantic_config__ = SPEC_CONFIG
@@ -144,6 +146,7 @@ class RobotSpec:
     gripper: GripperSpec
     camera: CameraSpec
     configurations: Mapping[str, Mapping[str, float]]
+    wholebody: WholeBodyParams = field(default_factory=WholeBodyParams)
 
     def configuration(self, name: str) -> Mapping[str, float]:
         """Return the named configuration.

@@ -95,7 +95,7 @@ class WholeBodyServer:
     ) -> None:
         self._sim = sim
         self._hsr = hsr
-        self.params = params or WholeBodyParams()
+        self.params = params or hsr.spec.wholebody
         self._kin = kinematics or HSRKinematics()
         self._limits = {j: hsr.joint_limits(j) for j in ARM_JOINTS}
         self._vmax = np.array([hsr.velocity_limit(j) for j in ARM_JOINTS])
@@ -154,6 +154,11 @@ class WholeBodyServer:
     def feedback_history(self) -> tuple[MotionFeedback, ...]:
         """Every feedback of the current (or last) goal."""
         return tuple(self._feedback)
+
+    def grasp_point_world(self) -> FloatArray:
+        """Where the grasp point is now, from the joint states (3,) [m]."""
+        T_wg, _, _ = self._grasp_point()
+        return T_wg[:3, 3].copy()
 
     def send_goal(self, goal: Goal) -> None:
         """Start a goal; a running goal is preempted first.

@@ -51,6 +51,29 @@ configurations:                   # [m] for arm_lift_joint, [rad] otherwise
   # 0.5 m): palm horizontal (arm_flex + wrist_flex = -1.57), fingers closing
   # sideways; grasp point 0.81 m high, 0.48 m ahead of the base (dining) and
   # 0.49 m high, 0.69 m ahead (coffee table), 0.078 m left of the base axis.
+  # Pregrasp per surface class (skills/pregrasp.py), palm forward (the sideways
+  # grasp). High: grasp point 0.36 m ahead of the base at 0.86 m, elbow up, behind
+  # a table edge 0.40 m or more away. Low: grasp point 0.55 m ahead at 0.60 m with
+  # the arm tipped past horizontal (elbow down): at coffee-table height the arm
+  # reaches 0.52-0.69 m ahead only on this branch. Found with the whole-body
+  # server's reach check (docs/wholebody.md).
+  pregrasp_high: {arm_lift_joint: 0.187, arm_flex_joint: -0.025, arm_roll_joint: 0.0, wrist_flex_joint: -1.546, wrist_roll_joint: 0.0}
+  pregrasp_low: {arm_lift_joint: 0.55, arm_flex_joint: -2.496, arm_roll_joint: 0.0, wrist_flex_joint: 0.925, wrist_roll_joint: 0.0}
   pregrasp_dining_table: {arm_lift_joint: 0.16, arm_flex_joint: -0.4, arm_roll_joint: 0.0, wrist_flex_joint: -1.17, wrist_roll_joint: 0.0}
   pregrasp_coffee_table: {arm_lift_joint: 0.1, arm_flex_joint: -1.4, arm_roll_joint: 0.0, wrist_flex_joint: -0.17, wrist_roll_joint: 0.0}
   head_neutral: {head_pan_joint: 0.0, head_tilt_joint: 0.0}
+
+# The whole-body server (world/wholebody.py, docs/wholebody.md). sigma_l / sigma_h
+# are singular values of the arm's 3x5 position Jacobian at the grasp point; with
+# them the base joins for the last ~5 cm of the arm's reach (calibration:
+# docs/wholebody/calibrate_sigma.py). The original used 0.07 / 0.12 on its weighted
+# 6x5 Jacobian.
+wholebody:
+  control_rate_hz: 100.0
+  sigma_low: 0.06
+  sigma_high: 0.12
+  position_gain: 5.0
+  orientation_gain: 2.0
+  task_weights: [1.0, 1.0, 1.0, 0.1, 0.1, 0.1]
+  max_hand_speed_mps: 0.15
+  collision_force_N: 40.0

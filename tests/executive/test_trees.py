@@ -377,7 +377,7 @@ CASES = [
         TreeKeyError,
         2,
         "roots",
-        ("name", "description", "args", "root"),
+        ("name", "description", "args", "success", "root"),
         id="unknown-top-level-key",
     ),
     pytest.param(
@@ -516,3 +516,17 @@ def test_missing_and_malformed_files(tmp_path: Path) -> None:
     path = write(tmp_path, "list.yaml", "- a\n- b\n")
     with pytest.raises(TreeValueError, match="must be a mapping"):
         load_tree(path, registry=STUBS)
+
+
+def test_success_criterion_defaults_to_held_and_is_validated(tmp_path: Path) -> None:
+    path = tmp_path / "t.yaml"
+    leaf = "root: {skill: write}\n"
+    path.write_text("name: t\n" + leaf)
+    assert load_tree(path, registry=STUBS).success == "held"
+    path.write_text("name: t\nsuccess: placed\n" + leaf)
+    assert load_tree(path, registry=STUBS).success == "placed"
+    path.write_text("name: t\nsuccess: lifted\n" + leaf)
+    with pytest.raises(TreeValueError) as info:
+        load_tree(path, registry=STUBS)
+    assert info.value.line == 2
+    assert info.value.choices == ("held", "placed")

@@ -152,7 +152,7 @@ def test_path_through_the_table_is_a_collision(at_pregrasp) -> None:
 
 
 @pytest.mark.parametrize(
-    "goal", [(0.5, 0.078, 2.0), (0.0, 0.0, 0.05)], ids=["too-high", "inside-the-base"]
+    "goal", [(0.5, 0.078, 2.0), (0.6, 0.078, -0.3)], ids=["too-high", "below-the-floor"]
 )
 def test_impossible_goal_ends_with_a_reason(at_pregrasp, goal) -> None:
     sim, _hsr, server = at_pregrasp

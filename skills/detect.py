@@ -1,0 +1,161 @@
+"""``detect``: find the object on the table with the head camera (eq. 8 centroid).
+
+The head looks down at each tilt in turn; once it has settled, one RGB-D frame is
+captured and perception looks for the object. The first detection becomes the
+:class:`skills.target.Target` on the blackboard; if no tilt shows the object the
+skill fails with ``not_detected``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from types import MappingProxyType
+
+from py_trees.common import Status
+
+from common import SPEC_CONFIG
+from skills.context import RobotHandles, SkillContext
+from skills.failure import FailureReason
+from skills.keys import TARGET_POSE
+from skills.skill import Skill
+from skills.target import Target
+from world.names import HEAD_JOINTS
+from world.perception import CentroidCorrection, Detection, Perception
+from world.perception.edge import near_edge_distance_m
+
+__all__ = ("Detect", "DetectParams")
+
+#: The head counts as still below this joint speed [rad/s].
+_HEAD_STILL_RADPS = 0.02
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class DetectParams:
+    """Parameters of ``detect``.
+
+    Attributes:
+        object: the object id to look for (needs the appearance model), or
+            ``None`` for the largest object on the surface.
+        correction: grasp point from the visible points' mean (``"none"``, the
+            paper's eq. 8) or from the fitted box centre (``"extent"``).
+        pan_rad: head pan while looking [rad].
+        tilts_rad: head tilts to try in turn, negative looks down [rad].
+        settle_min_s: wait at least this long after moving the head [s].
+        settle_max_s: capture after this long even if the head still moves [s].
+    """
+
+    __pydantic_config__ = SPEC_CONFIG
+    object: str | None = None
+    correction: CentroidCorrection = "none"
+    pan_rad: float = 0.0
+    tilts_rad: tuple[float, ...] = (-0.45, -0.65, -0.85)
+    settle_min_s: float = 0.3
+    settle_max_s: float = 1.5
+
+    def __post_init__(self) -> None:
+        """Validate ranges."""
+        if not self.tilts_rad:
+            raise ValueError("tilts_rad needs at least one tilt")
+        if not 0.0 <= self.settle_min_s <= self.settle_max_s:
+            raise ValueError("need 0 <= settle_min_s <= settle_max_s")
+
+
+class Detect(Skill[DetectParams]):
+    """Look at the table and detect the object; write its :class:`Target`."""
+
+    Params = DetectParams
+    OUTPUTS = MappingProxyType({"target": TARGET_POSE})
+    REPR_PARAMS = ("object", "correction")
+
+    def on_setup(self, context: SkillContext) -> None:
+        """Take the robot and build the perception this node uses."""
+        self._robot: RobotHandles = context.require_robot(self.name)
+        shared = self._robot.perception
+        if self.params.object is not None and shared.appearance is None:
+            from skills.errors import SkillSetupError
+
+            raise SkillSetupError(
+                self.name,
+                f"looking for {self.params.object!r} needs an appearance model in "
+                "the context's perception",
+            )
+        self._perception = Perception(
+            dataclasses.replace(shared.params, correction=self.params.correction),
+            appearance=shared.appearance,
+        )
+        self._tilt = 0
+        self._since_s = 0.0
+        self._last_message = ""
+
+    def initialise(self) -> None:
+        """Point the head at the first tilt."""
+        self._tilt = 0
+        self._last_message = ""
+        self._look()
+
+    def _look(self) -> None:
+        self._robot.hsr.command_head(
+            self.params.pan_rad, self.params.tilts_rad[self._tilt]
+        )
+        self._since_s = self.context.clock.now()
+
+    def _settled(self) -> bool:
+        elapsed = self.context.clock.now() - self._since_s
+        if elapsed < self.params.settle_min_s:
+            return False
+        if elapsed >= self.params.settle_max_s:
+            return True
+        speeds = self._robot.hsr.joint_velocities(HEAD_JOINTS)
+        return bool(max(abs(float(v)) for v in speeds) < _HEAD_STILL_RADPS)
+
+    def update(self) -> Status:
+        """Wait for the head, then capture and detect; try the next tilt if needed."""
+        if not self._settled():
+            self.feedback_message = (
+                f"looking (tilt {self.params.tilts_rad[self._tilt]})"
+            )
+            return Status.RUNNING
+        hsr = self._robot.hsr
+        frame = hsr.rgbd()
+        result = self._perception.detect(
+            frame, rng=self.context.rng, target=self.params.object
+        )
+        if isinstance(result, Detection):
+            pose = hsr.base_pose()
+            edge = near_edge_distance_m(frame, result.plane, pose.T_world_base)
+            edge_world = None
+            if edge is not None:
+                edge_world = (
+                    pose.T_world_base @ [edge, 0.0, result.table_height_m, 1.0]
+                )[:3]
+            self.write(
+                "target",
+                Target(
+                    position_world=result.position_world,
+                    table_height_m=result.table_height_m,
+                    size_m=result.box.size_m,
+                    near_edge_world=edge_world,
+                    detection=result,
+                    frame=frame,
+                ),
+            )
+            self.feedback_message = (
+                f"found {result.label or 'an object'} at "
+                f"{[round(float(v), 3) for v in result.position_world]}"
+            )
+            return Status.SUCCESS
+        self._last_message = result.message
+        self._tilt += 1
+        if self._tilt >= len(self.params.tilts_rad):
+            target = self.params.object or "an object"
+            return self.fail(
+                FailureReason.NOT_DETECTED,
+                f"no {target} at any of {len(self.params.tilts_rad)} head tilts "
+                f"(last: {self._last_message})",
+            )
+        self._look()
+        return Status.RUNNING
+
+    def terminate(self, new_status: Status) -> None:
+        """Nothing to cancel: the head simply stays where it looks."""

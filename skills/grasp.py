@@ -1,0 +1,220 @@
+"""``grasp``: open, approach with the primitive, close, and check the grip.
+
+The paper's pick-up: open the gripper; run the grasp primitive with whole-body
+motion to a point ``approach_offset_m`` behind the object (along the approach
+direction), then move straight to the grasp point (the detected centroid) with
+the fixed sideways orientation (palm facing forward, fingers closing
+horizontally); close with the grip force; verify from the gripper opening and the
+finger contact forces. The opening measured once the grip has settled goes to the
+blackboard, so later checks can tell a slip from a grasp that never held.
+
+The primitive comes from the library, chosen by context (surface height, object
+size) unless a name is given.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from types import MappingProxyType
+
+import numpy as np
+from numpy.typing import NDArray
+
+from common import SPEC_CONFIG
+from primitives import PrimitiveContext
+from primitives.errors import NoMatchingPrimitiveError, UnknownNameError
+from skills.context import RobotHandles
+from skills.errors import SkillSetupError
+from skills.failure import FailureReason
+from skills.keys import GRASP_WIDTH, TARGET_POSE
+from skills.sequenced import SequencedSkill
+from skills.steps import CheckStep, GoalStep, Step, WaitStep
+from skills.target import Target
+from world.linear_motion import LinearMotion
+from world.motion import MotionSource
+from world.rotations import rotation_z
+from world.wholebody_goals import FollowMotionGoal
+
+__all__ = ("SIDEWAYS_GRASP_IN_BASE", "Grasp", "GraspParams", "grasp_orientation")
+
+#: The sideways grasp in the base frame: the palm's approach axis (z) points
+#: forward (+x), its x axis up, its y axis to the right (fingers close sideways).
+SIDEWAYS_GRASP_IN_BASE: NDArray[np.float64] = np.array(
+    [[0.0, 0.0, 1.0], [0.0, -1.0, 0.0], [1.0, 0.0, 0.0]]
+)
+SIDEWAYS_GRASP_IN_BASE.setflags(write=False)
+
+#: The gripper counts as still when its opening changes less than this per tick [m].
+_GRIP_STILL_M = 2e-4
+
+
+def grasp_orientation(base_yaw_rad: float) -> NDArray[np.float64]:
+    """The fixed sideways grasp orientation in the world for a base heading.
+
+    Args:
+        base_yaw_rad: the base's heading [rad].
+
+    Returns:
+        The grasp frame's rotation in the world, (3, 3).
+    """
+    return rotation_z(base_yaw_rad) @ SIDEWAYS_GRASP_IN_BASE
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class GraspParams:
+    """Parameters of ``grasp``.
+
+    Attributes:
+        primitive: a primitive name of the library, or ``auto`` to choose by
+            context.
+        approach_offset_m: the primitive ends this far behind the grasp point [m].
+        approach_speed_mps: average hand speed along the primitive [m/s]; sets its
+            duration from the distance.
+        min_approach_s: shortest primitive duration [s].
+        insert_speed_mps: peak hand speed of the final straight move [m/s].
+        open_width_m: opening before the approach [m] (0.137 m is fully open).
+        effort_N: grip force per finger [N] (``None``: the robot file's default).
+        grip_settle_s: longest wait for the fingers to come to rest [s].
+        min_width_m: an opening below this after closing means the gripper closed
+            on nothing [m].
+        min_contact_N: each finger must press with at least this force [N].
+        tolerance_m: position tolerance of the motions [m].
+        use_base: let the base join near singularity (eqs. 3-5).
+    """
+
+    __pydantic_config__ = SPEC_CONFIG
+    primitive: str = "auto"
+    approach_offset_m: float = 0.10
+    approach_speed_mps: float = 0.06
+    min_approach_s: float = 2.5
+    insert_speed_mps: float = 0.06
+    open_width_m: float = 0.135
+    effort_N: float | None = None
+    grip_settle_s: float = 2.0
+    min_width_m: float = 0.008
+    min_contact_N: float = 0.5
+    tolerance_m: float = 0.01
+    use_base: bool = True
+
+
+class Grasp(SequencedSkill[GraspParams]):
+    """Pick up the target: open, primitive approach, straight insert, close, check."""
+
+    Params = GraspParams
+    INPUTS = MappingProxyType({"target": TARGET_POSE})
+    OUTPUTS = MappingProxyType({"width": GRASP_WIDTH})
+    REPR_PARAMS = ("primitive", "approach_offset_m")
+
+    def on_robot_setup(self, robot: RobotHandles) -> None:
+        """Check a named primitive exists and has x, y, z."""
+        if self.params.primitive != "auto":
+            try:
+                robot.library.primitive(self.params.primitive).subset(("x", "y", "z"))
+            except UnknownNameError as exc:
+                raise SkillSetupError(self.name, str(exc)) from exc
+
+    def _motion(self, target: Target) -> MotionSource | str:
+        library = self.robot.library
+        if self.params.primitive != "auto":
+            dmp = library.primitive(self.params.primitive)
+        else:
+            size = target.size_m
+            try:
+                dmp = library.select(
+                    "grasp",
+                    PrimitiveContext(
+                        surface_height_m=target.table_height_m,
+                        object_height_m=float(size[2]),
+                        object_size_m=float(np.max(size)),
+                    ),
+                ).dmp
+            except NoMatchingPrimitiveError as exc:
+                return str(exc)
+        return dmp.subset(("x", "y", "z")).stepper()
+
+    def plan(self) -> Sequence[Step]:
+        """Open, approach, insert, close, verify: built from the target now."""
+        p = self.params
+        target = self.read("target", Target)
+        hsr = self.robot.hsr
+        motion = self._motion(target)
+        if isinstance(motion, str):
+            message = motion
+            return (
+                CheckStep(
+                    "choose primitive", lambda: message, FailureReason.NO_PRIMITIVE
+                ),
+            )
+        grasp_point = np.array(target.position_world)
+        yaw = hsr.base_pose().yaw_rad
+        orientation = grasp_orientation(yaw)
+        approach_dir = orientation[:, 2]  # the palm's z axis, horizontal forward
+        pre_point = grasp_point - p.approach_offset_m * approach_dir
+
+        def approach_goal() -> FollowMotionGoal:
+            server = self.robot.server
+            here = server.grasp_point_world()
+            distance = float(np.linalg.norm(pre_point - here))
+            return FollowMotionGoal(
+                motion=motion,
+                goal_world=pre_point,
+                duration_s=max(p.min_approach_s, distance / p.approach_speed_mps),
+                orientation_world=orientation,
+                tolerance_m=p.tolerance_m,
+                use_base=p.use_base,
+            )
+
+        def insert_goal() -> FollowMotionGoal:
+            # Minimum-jerk peak speed is 1.875 x the mean speed.
+            duration = max(1.0, 1.875 * p.approach_offset_m / p.insert_speed_mps)
+            return FollowMotionGoal(
+                motion=LinearMotion(),
+                goal_world=grasp_point,
+                duration_s=duration,
+                orientation_world=orientation,
+                tolerance_m=p.tolerance_m,
+                use_base=p.use_base,
+            )
+
+        last_width = [math.nan]
+
+        def grip_still() -> bool:
+            width = hsr.gripper_width_m()
+            still = abs(width - last_width[0]) < _GRIP_STILL_M
+            last_width[0] = width
+            return still
+
+        def check_grip() -> str | None:
+            width = hsr.gripper_width_m()
+            forces = hsr.finger_contact_forces()
+            if width < p.min_width_m:
+                return f"gripper closed to {width * 1000:.1f} mm: nothing in it"
+            weakest = min(forces.left_N, forces.right_N)
+            if weakest < p.min_contact_N:
+                return (
+                    f"finger forces {forces.left_N:.2f} N / {forces.right_N:.2f} N "
+                    f"(need {p.min_contact_N:.2f} N on both) at {width * 1000:.1f} mm"
+                )
+            self.write("width", width)
+            return None
+
+        return (
+            WaitStep(
+                "open",
+                lambda: hsr.command_gripper_width(p.open_width_m),
+                until=lambda: hsr.gripper_width_m() > 0.95 * p.open_width_m,
+                max_s=2.0,
+            ),
+            GoalStep("approach", approach_goal),
+            GoalStep("insert", insert_goal),
+            WaitStep(
+                "close",
+                lambda: hsr.grasp(p.effort_N),
+                until=grip_still,
+                min_s=0.4,
+                max_s=p.grip_settle_s,
+            ),
+            CheckStep("verify grip", check_grip, FailureReason.MISSED_GRASP),
+        )
