@@ -32,6 +32,7 @@ SEEDS = {
 
 
 def main() -> None:
+    """Print sigma_min against reach for both tables."""
     kin = HSRKinematics()
     sim = Sim.load("dining_table", "noodle_box")
     hsr = HSR(sim)
