@@ -1,7 +1,8 @@
 # The paper's sideways grasp demonstrated at the dining table (top 0.74 m): a concave
 # approach. The hand comes forward from the pregrasp, stays high while it crosses the
 # table edge (x = 0.45 m in the robot's base frame), then comes down and levels off at
-# the noodle box's centre (0.775 m = top 0.74 m + half its 0.07 m height).
+# the approach point 0.10 m behind the noodle box's centre (0.775 m = top 0.74 m
+# + half its 0.07 m height).
 #
 # Record it and learn the primitive (docs/demonstrations.md):
 #   lucy demo record configs/demos/grasp_dining.yaml --out configs/demos/grasp_dining.csv
@@ -18,8 +19,8 @@ description: >-
   (concave in x-z)
 scene: dining_table
 object: noodle_box
-object_placement: {x_from_near_edge_m: 0.12, y_m: 0.05, yaw_deg: 0.0}   # centre at x = 0.57 m
-look_at_m: [0.45, 0.05, 0.86]     # the middle of the board's path
+object_placement: {x_from_near_edge_m: 0.15, y_m: 0.078, yaw_deg: 0.0}   # centre at x = 0.60 m
+look_at_m: [0.43, 0.078, 0.84]     # the middle of the board's path
 rate_hz: 30.0
 seed: 0
 board:
@@ -33,8 +34,12 @@ board:
 # robot's right, its face (z) backwards and up.
 board_in_grasp: {xyz_m: [0.0, 0.0, 0.12], rpy_deg: [70.0, 0.0, -90.0]}
 path:
-  - {t_s: 0.0, xyz_m: [0.300, 0.080, 0.840], rpy_deg: [0.0, 4.0, 0.0]}
-  - {t_s: 1.5, xyz_m: [0.365, 0.072, 0.846], rpy_deg: [1.0, 3.0, 2.0]}
-  - {t_s: 3.0, xyz_m: [0.455, 0.062, 0.832], rpy_deg: [1.5, 2.0, 3.0]}
-  - {t_s: 4.5, xyz_m: [0.530, 0.054, 0.792], rpy_deg: [0.5, 1.0, 1.0]}
-  - {t_s: 6.0, xyz_m: [0.570, 0.050, 0.775], rpy_deg: [0.0, 0.0, 0.0]}
+  # From the high pregrasp (configs/robots/hsrb.yaml pregrasp_high: grasp point
+  # 0.36 m ahead at 0.86 m) to the approach point 0.10 m behind the object's
+  # centre (the grasp skill then moves straight in): up a little over the table
+  # edge, then down and level (concave in x-z).
+  - {t_s: 0.0, xyz_m: [0.360, 0.078, 0.860], rpy_deg: [0.0, 3.0, 0.0]}
+  - {t_s: 1.5, xyz_m: [0.395, 0.080, 0.874], rpy_deg: [1.0, 2.0, 2.0]}
+  - {t_s: 3.0, xyz_m: [0.440, 0.079, 0.866], rpy_deg: [1.5, 1.5, 2.0]}
+  - {t_s: 4.5, xyz_m: [0.478, 0.078, 0.826], rpy_deg: [0.5, 1.0, 1.0]}
+  - {t_s: 6.0, xyz_m: [0.500, 0.078, 0.775], rpy_deg: [0.0, 0.0, 0.0]}

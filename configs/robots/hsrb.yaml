@@ -53,12 +53,12 @@ configurations:                   # [m] for arm_lift_joint, [rad] otherwise
   # 0.49 m high, 0.69 m ahead (coffee table), 0.078 m left of the base axis.
   # Pregrasp per surface class (skills/pregrasp.py), palm forward (the sideways
   # grasp). High: grasp point 0.36 m ahead of the base at 0.86 m, elbow up, behind
-  # a table edge 0.40 m or more away. Low: grasp point 0.55 m ahead at 0.60 m with
+  # a table edge 0.40 m or more away. Low: grasp point 0.53 m ahead at 0.62 m with
   # the arm tipped past horizontal (elbow down): at coffee-table height the arm
-  # reaches 0.52-0.69 m ahead only on this branch. Found with the whole-body
+  # reaches 0.52-0.68 m ahead only on this branch. Found with the whole-body
   # server's reach check (docs/wholebody.md).
   pregrasp_high: {arm_lift_joint: 0.187, arm_flex_joint: -0.025, arm_roll_joint: 0.0, wrist_flex_joint: -1.546, wrist_roll_joint: 0.0}
-  pregrasp_low: {arm_lift_joint: 0.55, arm_flex_joint: -2.496, arm_roll_joint: 0.0, wrist_flex_joint: 0.925, wrist_roll_joint: 0.0}
+  pregrasp_low: {arm_lift_joint: 0.584, arm_flex_joint: -2.566, arm_roll_joint: 0.0, wrist_flex_joint: 0.995, wrist_roll_joint: 0.0}
   pregrasp_dining_table: {arm_lift_joint: 0.16, arm_flex_joint: -0.4, arm_roll_joint: 0.0, wrist_flex_joint: -1.17, wrist_roll_joint: 0.0}
   pregrasp_coffee_table: {arm_lift_joint: 0.1, arm_flex_joint: -1.4, arm_roll_joint: 0.0, wrist_flex_joint: -0.17, wrist_roll_joint: 0.0}
   head_neutral: {head_pan_joint: 0.0, head_tilt_joint: 0.0}
