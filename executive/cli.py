@@ -14,12 +14,20 @@ from types import ModuleType
 
 from common.errors import InputError
 from common.version import __version__
-from executive.commands import demo, doctor, primitive, run, tree, view
+from executive.commands import campaign, demo, doctor, primitive, run, tree, view
 
 __all__ = ("build_parser", "main")
 
 #: Subcommand modules, in the order ``lucy --help`` lists them.
-_COMMANDS: tuple[ModuleType, ...] = (doctor, run, tree, view, primitive, demo)
+_COMMANDS: tuple[ModuleType, ...] = (
+    doctor,
+    run,
+    campaign,
+    tree,
+    view,
+    primitive,
+    demo,
+)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -71,7 +71,8 @@ class JudgeParams:
 
     Attributes:
         strong_collision_N: a robot-table contact force above this is a strong
-            collision (the robot's own safety stop triggers at 40 N) [N].
+            collision [N]; the same 40 N at which the robot's own safety stop
+            triggers, as the paper counted collisions that triggered a safety stop.
         hold_check_s: after the tree ends the robot keeps still this long before
             the final check ("stays in the gripper until removed") [s].
         placed_min_move_m: a placed object must have moved at least this far from
@@ -80,7 +81,7 @@ class JudgeParams:
             ``acos(upright_cos)`` of vertical.
     """
 
-    strong_collision_N: float = 50.0
+    strong_collision_N: float = 40.0
     hold_check_s: float = 2.0
     placed_min_move_m: float = 0.05
     upright_cos: float = math.cos(math.radians(20.0))

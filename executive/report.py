@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from executive.campaign import RESULTS_FILE, CampaignSpec, read_results
+from executive.judge import outcome_class
 
 __all__ = (
     "CellStats",
@@ -151,7 +152,11 @@ def _agreement(results: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
     both_failed = [
         r for r in done if r.get("status") != "success" and not _referee_success(r)
     ]
-    reason_agree = sum(_robot_reason(r) == _referee_reason(r) for r in both_failed)
+    # The robot's reasons are finer than the referee's physical outcomes; compare
+    # the outcome each robot reason means (executive.judge.outcome_class).
+    reason_agree = sum(
+        outcome_class(_robot_reason(r)) == _referee_reason(r) for r in both_failed
+    )
     confusion: Counter[tuple[str, str]] = Counter(
         (
             _robot_reason(r) or "success",
@@ -270,8 +275,10 @@ def write_report(
         )
     if agree["both_failed"]:
         lines.append(
-            f"- Where both say failure, the robot's reason matched the referee's in "
-            f"{agree['reason_agree']} / {agree['both_failed']} trials."
+            f"- Where both say failure, the robot's reason meant the referee's outcome "
+            f"in {agree['reason_agree']} / {agree['both_failed']} trials (a failure "
+            "before the object was held, such as not_detected or missed_grasp, means "
+            "not_grasped)."
         )
     lines.append("")
     lines.append("| robot says | referee says | trials |")

@@ -89,7 +89,8 @@ def test_report_table_reasons_and_agreement(tmp_path: Path) -> None:
     assert "| mug | 1 / 3 | 7 / 10 | 0 / 1 (1 err) | 10 / 10 |" in text
     assert "slip x1, missed_grasp x1" in text or "missed_grasp x1, slip x1" in text
     assert "agreed in 3 / 4 trials" in text  # trial cc/0 disagrees on the outcome
-    assert "matched the referee's in 1 / 2 trials" in text
+    # missed_grasp means not_grasped, so it disagrees with the referee's slip.
+    assert "meant the referee's outcome in 1 / 2 trials" in text
     assert (tmp_path / "success_heatmap.png").stat().st_size > 1000
     assert (tmp_path / "paths.png").stat().st_size > 1000
     assert "`coffee_table/mug/01`: X: bad" in text
