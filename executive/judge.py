@@ -70,9 +70,10 @@ class JudgeParams:
     """How the referee judges.
 
     Attributes:
-        strong_collision_N: a robot-table contact force above this is a strong
-            collision [N]; the same 40 N at which the robot's own safety stop
-            triggers, as the paper counted collisions that triggered a safety stop.
+        strong_collision_N: a contact force between the robot and the table (or
+            anything else fixed: floor, obstacles) above this is a strong collision
+            [N]; the same 40 N at which the robot's own safety stop triggers, as
+            the paper counted collisions that triggered a safety stop.
         hold_check_s: after the tree ends the robot keeps still this long before
             the final check ("stays in the gripper until removed") [s].
         placed_min_move_m: a placed object must have moved at least this far from
@@ -96,7 +97,8 @@ class Verdict:
         reason: why not (a :data:`RefereeReason`), or ``None``.
         held_at_end: both fingers on the object and the table not, at the end.
         ever_held: the object was held at some tick.
-        max_table_force_N: largest robot-table contact force [N].
+        max_table_force_N: largest robot-environment (table, floor, obstacle)
+            contact force [N].
         base_travel_m: distance the base travelled [m].
         object_moved_m: how far the object moved from its start [m].
         detections: each detection the robot acted on: its estimate and the
@@ -210,7 +212,7 @@ class TrialJudge:
         referee = self._referee
         held = referee.object_held()
         self._ever_held = self._ever_held or held
-        force = referee.max_robot_table_force_N
+        force = referee.max_robot_environment_force_N
         moved = float(np.linalg.norm(referee.object_position_m() - self._start_object))
         reason: str | None
         if force > p.strong_collision_N:

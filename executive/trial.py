@@ -34,7 +34,7 @@ from executive.trees import load_tree
 from executive.world_recorder import WorldRecorder
 from skills.context import RobotHandles, SkillContext
 from world import ObjectPlacement
-from world.perception import Detection, NotDetected, Perception
+from world.perception import Detection, NotDetected, Perception, PerceptionParams
 
 __all__ = ("Faults", "OffsetPerception", "TrialRequest", "run_trial")
 
@@ -100,6 +100,12 @@ class OffsetPerception(Perception):
     def __init__(self, inner: Perception, offset_m: tuple[float, float, float]) -> None:
         super().__init__(inner.params, inner.appearance)
         self._offset = np.asarray(offset_m, dtype=np.float64)
+
+    def with_params(self, params: PerceptionParams) -> Perception:
+        """Other settings, the same offset."""
+        return OffsetPerception(
+            Perception(params, self.appearance), tuple(self._offset)
+        )
 
     def detect(
         self,

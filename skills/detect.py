@@ -21,7 +21,7 @@ from skills.keys import TARGET_POSE
 from skills.skill import Skill
 from skills.target import Target
 from world.names import HEAD_JOINTS
-from world.perception import CentroidCorrection, Detection, Perception
+from world.perception import CentroidCorrection, Detection
 from world.perception.edge import near_edge_distance_m
 
 __all__ = ("Detect", "DetectParams")
@@ -80,9 +80,8 @@ class Detect(Skill[DetectParams]):
                 f"looking for {self.params.object!r} needs an appearance model in "
                 "the context's perception",
             )
-        self._perception = Perception(
-            dataclasses.replace(shared.params, correction=self.params.correction),
-            appearance=shared.appearance,
+        self._perception = shared.with_params(
+            dataclasses.replace(shared.params, correction=self.params.correction)
         )
         self._tilt = 0
         self._since_s = 0.0
@@ -148,7 +147,7 @@ class Detect(Skill[DetectParams]):
         self._last_message = result.message
         self._tilt += 1
         if self._tilt >= len(self.params.tilts_rad):
-            target = self.params.object or "an object"
+            target = self.params.object or "object"
             return self.fail(
                 FailureReason.NOT_DETECTED,
                 f"no {target} at any of {len(self.params.tilts_rad)} head tilts "

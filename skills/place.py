@@ -28,7 +28,7 @@ from skills.steps import CheckStep, GoalStep, Step, WaitStep
 from skills.target import Target
 from world.linear_motion import LinearMotion
 from world.names import BASE_JOINTS, HEAD_JOINTS
-from world.perception import Detection, Perception, head_angles_to_look_at
+from world.perception import Detection, head_angles_to_look_at
 from world.wholebody_goals import FollowMotionGoal
 
 __all__ = ("Place", "PlaceParams")
@@ -155,9 +155,8 @@ class Place(SequencedSkill[PlaceParams]):
             speeds = hsr.joint_velocities(HEAD_JOINTS)
             return bool(max(abs(float(v)) for v in speeds) < _HEAD_STILL_RADPS)
 
-        perception = Perception(
-            dataclasses.replace(robot.perception.params, correction="extent"),
-            appearance=robot.perception.appearance,
+        perception = robot.perception.with_params(
+            dataclasses.replace(robot.perception.params, correction="extent")
         )
 
         def standing() -> str | None:

@@ -13,12 +13,14 @@ root:
       name: pick
       args: {correction: "{correction}"}
     - skill: place_target
-    - skill: align
-      name: align_to_place
-      in: {target: place_target}
     - skill: pregrasp
       name: preplace
       in: {target: place_target}
+    - skill: align
+      name: align_to_place
+      in: {target: place_target}
+    - skill: object_held
+      name: still_held
     - skill: place
     - skill: retreat
       name: retreat_empty

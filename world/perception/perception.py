@@ -95,6 +95,20 @@ class Perception:
         """The appearance model, if any."""
         return self._appearance
 
+    def with_params(self, params: PerceptionParams) -> Perception:
+        """The same perception (same appearance model) with other settings.
+
+        Subclasses that wrap detection (fault injection, logging) override this so
+        the wrapping survives a skill choosing its own settings.
+
+        Args:
+            params: the settings.
+
+        Returns:
+            A new perception.
+        """
+        return Perception(params, self._appearance)
+
     def __repr__(self) -> str:
         known = None if self._appearance is None else len(self._appearance.objects)
         return (
