@@ -1,11 +1,19 @@
 """``place``: set the held object down at the place target and check it stands.
 
-The place primitive (from the library, chosen by context; the library may give
-the grasp approach: one primitive, two skills) brings the object above the place
-point; a straight move lowers it; the gripper opens; the hand withdraws straight
-back; then the head looks at the place point and perception checks that an object
-stands there about as tall as the one that was picked up. Not finding it, or
-finding it much lower, is ``knocked_over``.
+The place primitive (from the library, chosen by context; the library gives the
+grasp approach: one primitive, two skills) brings the object above the place
+point; a straight move lowers it until it is where it was when picked up (its
+bottom on the surface, if the grip has not moved); the gripper checks it still
+holds the object, then opens; the hand withdraws straight back along the approach
+axis; the head looks at the place point and perception checks, from the camera
+alone, that an object stands there with about the height it had when it was
+picked up. Nothing there, or something much lower or taller (a box on its side),
+is ``knocked_over``.
+
+The check looks only at the points within ``view_radius_m`` of the place point:
+the withdrawn hand is nearer to the camera than the object and its flat top would
+otherwise be taken for the supporting surface (measured: the hand's top, 6 cm
+above the dining table, won the plane search when the whole frame was used).
 """
 
 from __future__ import annotations
@@ -16,25 +24,40 @@ from dataclasses import dataclass
 from types import MappingProxyType
 
 import numpy as np
+from numpy.typing import NDArray
 
 from common import SPEC_CONFIG
 from primitives import PrimitiveContext
-from primitives.errors import NoMatchingPrimitiveError
+from primitives.errors import NoMatchingPrimitiveError, UnknownNameError
+from skills.context import RobotHandles
+from skills.errors import SkillSetupError
 from skills.failure import FailureReason
 from skills.grasp import grasp_orientation
 from skills.keys import PLACE_TARGET
 from skills.sequenced import SequencedSkill
 from skills.steps import CheckStep, GoalStep, Step, WaitStep
 from skills.target import Target
+from world import RGBDFrame
 from world.linear_motion import LinearMotion
+from world.motion import MotionSource
 from world.names import BASE_JOINTS, HEAD_JOINTS
-from world.perception import Detection, head_angles_to_look_at
+from world.perception import (
+    NotDetected,
+    Perception,
+    Segmentation,
+    head_angles_to_look_at,
+    point_cloud,
+)
 from world.wholebody_goals import FollowMotionGoal
 
-__all__ = ("Place", "PlaceParams")
+__all__ = ("Place", "PlaceParams", "crop_to_disc", "standing_problem")
 
 #: The head counts as still below this joint speed [rad/s].
 _HEAD_STILL_RADPS = 0.02
+#: Depth returns the cropped view must keep, as a share of the image grid: the
+#: disc around the place point covers a few per cent of the image at the working
+#: distance, below perception's default 5 % for a whole frame.
+_MIN_VALID_FRACTION_CROPPED = 0.002
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -47,13 +70,26 @@ class PlaceParams:
         approach_speed_mps: average hand speed along the primitive [m/s].
         min_approach_s: shortest primitive duration [s].
         lower_s: duration of the straight move down [s].
+        release_height_m: the object is let go this far above where it was when
+            picked up [m]; 0 sets it down on the surface, more drops it.
+        min_width_m: an opening below this before release means the object was
+            lost on the way [m].
+        min_contact_N: each finger must press with at least this force before
+            release [N].
         release_s: time for the gripper to open [s].
         open_width_m: opening to release [m].
-        withdraw_m: the hand backs away this far along the approach axis [m].
+        withdraw_m: the hand backs away this far along the approach axis [m];
+            more than ``view_radius_m`` plus the fingers' reach past the grasp
+            point, so the hand is out of the checked disc.
         withdraw_s: duration of the withdrawal [s].
-        min_standing_ratio: the object must look at least this share of its
-            picked-up height to count as standing [-].
-        max_offset_m: and be this close (horizontally) to the place point [m].
+        view_radius_m: the check looks at points this close (horizontally) to
+            the place point [m].
+        max_offset_m: the object must stand this close (horizontally) to the
+            place point [m].
+        height_tolerance: its perceived height may differ from the height it had
+            when picked up by this share [-] (perception's box heights of one
+            object seen from different places differ by up to ~15 %; a box on its
+            side or a can on its flank differs by 30 % or more).
         tolerance_m: position tolerance of the motions [m].
     """
 
@@ -63,13 +99,91 @@ class PlaceParams:
     approach_speed_mps: float = 0.06
     min_approach_s: float = 2.5
     lower_s: float = 1.5
+    release_height_m: float = 0.0
+    min_width_m: float = 0.008
+    min_contact_N: float = 0.3
     release_s: float = 1.0
     open_width_m: float = 0.135
-    withdraw_m: float = 0.12
-    withdraw_s: float = 2.0
-    min_standing_ratio: float = 0.7
+    withdraw_m: float = 0.20
+    withdraw_s: float = 2.5
+    view_radius_m: float = 0.15
     max_offset_m: float = 0.08
+    height_tolerance: float = 0.3
     tolerance_m: float = 0.01
+
+    def __post_init__(self) -> None:
+        """Validate ranges."""
+        if min(self.above_m, self.release_height_m) < 0.0:
+            raise ValueError("above_m and release_height_m must be >= 0")
+        if not 0.0 < self.height_tolerance < 1.0:
+            raise ValueError("height_tolerance must be in (0, 1)")
+        if not 0.0 < self.max_offset_m <= self.view_radius_m:
+            raise ValueError("need 0 < max_offset_m <= view_radius_m")
+        if self.withdraw_m <= 0.0:
+            raise ValueError("withdraw_m must be positive")
+
+
+def crop_to_disc(
+    frame: RGBDFrame, center_xy_world: NDArray[np.float64], radius_m: float
+) -> RGBDFrame:
+    """The frame with no depth where the world point is far from a vertical axis.
+
+    Args:
+        frame: one head RGB-D frame.
+        center_xy_world: the axis' world x, y, (2,) [m].
+        radius_m: pixels whose point lies farther than this from the axis
+            (horizontally) lose their depth [m].
+
+    Returns:
+        A new frame; colour, intrinsics and pose unchanged.
+    """
+    cloud = point_cloud(frame, stride=1)
+    offset = cloud.points_world[..., :2] - np.asarray(center_xy_world)[:2]
+    with np.errstate(invalid="ignore"):
+        keep = cloud.valid & (np.einsum("...i,...i->...", offset, offset) <= radius_m**2)
+    depth = np.where(keep, frame.depth_m, np.float32(0.0)).astype(np.float32)
+    return dataclasses.replace(frame, depth_m=depth)
+
+
+def standing_problem(
+    seen: Segmentation | NotDetected,
+    place_point_world: NDArray[np.float64],
+    picked_height_m: float,
+    *,
+    max_offset_m: float,
+    height_tolerance: float,
+) -> str | None:
+    """Whether perception shows the object standing at the place point.
+
+    Args:
+        seen: the segmentation of the view around the place point.
+        place_point_world: where the object was put, (3,) [m].
+        picked_height_m: its perceived height when it was picked up [m].
+        max_offset_m: the nearest object must be this close horizontally [m].
+        height_tolerance: and its height within this share of ``picked_height_m``.
+
+    Returns:
+        ``None`` when it stands, else what was seen, one sentence.
+    """
+    if isinstance(seen, NotDetected):
+        return f"the place is not in view ({seen.message})"
+    if not seen.candidates:
+        return "nothing stands at the place point"
+    place_xy = np.asarray(place_point_world)[:2]
+    offsets = [
+        float(np.linalg.norm(c.box.center_world[:2] - place_xy))
+        for c in seen.candidates
+    ]
+    nearest = int(np.argmin(offsets))
+    if offsets[nearest] > max_offset_m:
+        return f"the nearest object is {offsets[nearest]:.3f} m from the place point"
+    height = float(seen.candidates[nearest].box.size_m[2])
+    if abs(height - picked_height_m) > height_tolerance * picked_height_m:
+        return (
+            f"it looks {height * 1000:.0f} mm tall, it was "
+            f"{picked_height_m * 1000:.0f} mm when picked up"
+        )
+    return None
 
 
 class Place(SequencedSkill[PlaceParams]):
@@ -77,19 +191,34 @@ class Place(SequencedSkill[PlaceParams]):
 
     Params = PlaceParams
     INPUTS = MappingProxyType({"target": PLACE_TARGET})
-    REPR_PARAMS = ("primitive", "above_m")
+    REPR_PARAMS = ("primitive", "above_m", "release_height_m")
 
-    def plan(self) -> Sequence[Step]:
-        """Approach, lower, release, withdraw, look, verify."""
-        p = self.params
-        robot = self.robot
-        hsr = robot.hsr
-        target = self.read("target", Target)
-        try:
-            dmp = (
-                robot.library.primitive(p.primitive)
-                if p.primitive != "auto"
-                else robot.library.select(
+    def on_robot_setup(self, robot: RobotHandles) -> None:
+        """Check a named primitive exists and has x, y, z; build the checker."""
+        if self.params.primitive != "auto":
+            try:
+                robot.library.primitive(self.params.primitive).subset(("x", "y", "z"))
+            except UnknownNameError as exc:
+                raise SkillSetupError(self.name, str(exc)) from exc
+        shared = robot.perception
+        self._perception = Perception(
+            dataclasses.replace(
+                shared.params,
+                correction="extent",
+                min_valid_fraction=min(
+                    shared.params.min_valid_fraction, _MIN_VALID_FRACTION_CROPPED
+                ),
+            ),
+            appearance=shared.appearance,
+        )
+
+    def _motion(self, target: Target) -> MotionSource | str:
+        library = self.robot.library
+        if self.params.primitive != "auto":
+            dmp = library.primitive(self.params.primitive)
+        else:
+            try:
+                dmp = library.select(
                     "place",
                     PrimitiveContext(
                         surface_height_m=target.table_height_m,
@@ -97,17 +226,27 @@ class Place(SequencedSkill[PlaceParams]):
                         object_size_m=float(np.max(target.size_m)),
                     ),
                 ).dmp
-            )
-        except NoMatchingPrimitiveError as exc:
-            message = str(exc)
+            except NoMatchingPrimitiveError as exc:
+                return str(exc)
+        return dmp.subset(("x", "y", "z")).stepper()
+
+    def plan(self) -> Sequence[Step]:
+        """Approach, lower, check the grip, release, withdraw, look, verify."""
+        p = self.params
+        robot = self.robot
+        hsr = robot.hsr
+        target = self.read("target", Target)
+        motion = self._motion(target)
+        if isinstance(motion, str):
+            message = motion
             return (
                 CheckStep(
                     "choose primitive", lambda: message, FailureReason.NO_PRIMITIVE
                 ),
             )
-        motion = dmp.subset(("x", "y", "z")).stepper()
         place_point = np.array(target.position_world)
-        above = place_point + np.array([0.0, 0.0, p.above_m])
+        release_point = place_point + np.array([0.0, 0.0, p.release_height_m])
+        above = release_point + np.array([0.0, 0.0, p.above_m])
         orientation = grasp_orientation(hsr.base_pose().yaw_rad)
         back_dir = -orientation[:, 2]
 
@@ -124,12 +263,24 @@ class Place(SequencedSkill[PlaceParams]):
         def lower() -> FollowMotionGoal:
             return FollowMotionGoal(
                 motion=LinearMotion(),
-                goal_world=place_point,
+                goal_world=release_point,
                 duration_s=p.lower_s,
                 orientation_world=orientation,
                 tolerance_m=p.tolerance_m,
                 use_base=False,
             )
+
+        def still_held() -> str | None:
+            width = hsr.gripper_width_m()
+            forces = hsr.finger_contact_forces()
+            if width < p.min_width_m:
+                return f"gripper closed to {width * 1000:.1f} mm before release"
+            if min(forces.left_N, forces.right_N) < p.min_contact_N:
+                return (
+                    f"finger forces {forces.left_N:.2f} N / {forces.right_N:.2f} N "
+                    f"before release (need {p.min_contact_N:.2f} N on both)"
+                )
+            return None
 
         def withdraw() -> FollowMotionGoal:
             here = robot.server.grasp_point_world()
@@ -155,31 +306,21 @@ class Place(SequencedSkill[PlaceParams]):
             speeds = hsr.joint_velocities(HEAD_JOINTS)
             return bool(max(abs(float(v)) for v in speeds) < _HEAD_STILL_RADPS)
 
-        perception = robot.perception.with_params(
-            dataclasses.replace(robot.perception.params, correction="extent")
-        )
-
         def standing() -> str | None:
-            result = perception.detect(hsr.rgbd(), rng=self.context.rng)
-            if not isinstance(result, Detection):
-                return f"nothing found where the object was put ({result.message})"
-            offset = float(
-                np.linalg.norm(result.box.center_world[:2] - place_point[:2])
+            frame = crop_to_disc(hsr.rgbd(), place_point[:2], p.view_radius_m)
+            seen = self._perception.segment(frame, rng=self.context.rng)
+            return standing_problem(
+                seen,
+                place_point,
+                float(target.size_m[2]),
+                max_offset_m=p.max_offset_m,
+                height_tolerance=p.height_tolerance,
             )
-            height = float(result.box.size_m[2])
-            expected = float(target.size_m[2])
-            if offset > p.max_offset_m:
-                return f"the nearest object is {offset:.3f} m from the place point"
-            if height < p.min_standing_ratio * expected:
-                return (
-                    f"it looks {height * 1000:.0f} mm tall, it was "
-                    f"{expected * 1000:.0f} mm when picked up"
-                )
-            return None
 
         return (
             GoalStep("approach", approach),
             GoalStep("lower", lower),
+            CheckStep("still held", still_held, FailureReason.SLIP),
             WaitStep(
                 "release",
                 lambda: hsr.command_gripper_width(p.open_width_m),

@@ -10,7 +10,9 @@ import cv2
 
 from common.errors import InputError
 from executive.commands.tree import parse_arg
+from executive.registry import default_registry
 from executive.rig import build_rig
+from executive.trees import load_tree
 from executive.trial import Faults, TrialRequest, run_trial
 from world.views import trial_views
 
@@ -103,6 +105,8 @@ def _run(args: argparse.Namespace) -> int:
         rrd=args.rrd,
         faults=Faults(pose_offset_m=args.pose_offset, empty_table=args.empty_table),
     )
+    # Bad input fails before the (slower) simulation is built.
+    load_tree(request.task, registry=default_registry(), args=request.args)
     rig = build_rig(args.scene, args.object)
     try:
         record = run_trial(request, rig)
