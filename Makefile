@@ -25,8 +25,15 @@ $(BENCH_STAMP): $(STAMP)
 	$(BIN)/python -m pip install --quiet -e ".[dev,bench]"
 	touch $(BENCH_STAMP)
 
+DEMO_OUT := out/demo
+
+# The main job: the HSR takes the noodle box from the dining table.
 demo: $(STAMP)
-	$(BIN)/lucy doctor
+	mkdir -p $(DEMO_OUT)
+	$(BIN)/lucy run configs/tasks/grasp.yaml --scene dining_table --object noodle_box \
+		--seed 0 --rrd $(DEMO_OUT)/noodle_box.rrd --json $(DEMO_OUT)/noodle_box.json \
+		--png $(DEMO_OUT)/noodle_box.png
+	@echo "view the recording with: $(BIN)/rerun $(DEMO_OUT)/noodle_box.rrd"
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

@@ -10,10 +10,12 @@ alone, that an object stands there with about the height it had when it was
 picked up. Nothing there, or something much lower or taller (a box on its side),
 is ``knocked_over``.
 
-The check looks only at the points within ``view_radius_m`` of the place point:
-the withdrawn hand is nearer to the camera than the object and its flat top would
+The check looks only at the points within ``view_radius_m`` of the place point
+and at the surface itself (a thin layer at the height detection measured): the
+withdrawn hand is nearer to the camera than the object and its flat top would
 otherwise be taken for the supporting surface (measured: the hand's top, 6 cm
-above the dining table, won the plane search when the whole frame was used).
+above the dining table, won perception's highest-plane search in a whole frame;
+in a disc alone, a tilted plane through the mug's rim did).
 """
 
 from __future__ import annotations
@@ -50,14 +52,14 @@ from world.perception import (
 )
 from world.wholebody_goals import FollowMotionGoal
 
-__all__ = ("Place", "PlaceParams", "crop_to_disc", "standing_problem")
+__all__ = ("Place", "PlaceParams", "crop_to_place", "standing_problem")
 
 #: The head counts as still below this joint speed [rad/s].
 _HEAD_STILL_RADPS = 0.02
-#: Depth returns the cropped view must keep, as a share of the image grid: the
-#: disc around the place point covers a few per cent of the image at the working
-#: distance, below perception's default 5 % for a whole frame.
-_MIN_VALID_FRACTION_CROPPED = 0.002
+#: Half-thickness of the surface layer the check keeps in view [m]: the plane's
+#: measured height is within a few millimetres of the one seen at detection, and
+#: the withdrawn hand's lowest parts stay more than 2 cm above the surface.
+_SURFACE_BAND_M = 0.012
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -123,24 +125,39 @@ class PlaceParams:
             raise ValueError("withdraw_m must be positive")
 
 
-def crop_to_disc(
-    frame: RGBDFrame, center_xy_world: NDArray[np.float64], radius_m: float
+def crop_to_place(
+    frame: RGBDFrame,
+    place_point_world: NDArray[np.float64],
+    *,
+    radius_m: float,
+    surface_height_m: float,
+    surface_band_m: float,
 ) -> RGBDFrame:
-    """The frame with no depth where the world point is far from a vertical axis.
+    """The frame with depth kept only around the place point and on the surface.
+
+    A pixel keeps its depth when its world point is within ``radius_m``
+    (horizontally) of the place point, or within ``surface_band_m`` of the
+    surface's height anywhere: the supporting plane stays the largest plane in
+    view (as in a whole frame), while the robot's own hand and anything else off
+    the surface and away from the place drop out.
 
     Args:
         frame: one head RGB-D frame.
-        center_xy_world: the axis' world x, y, (2,) [m].
-        radius_m: pixels whose point lies farther than this from the axis
-            (horizontally) lose their depth [m].
+        place_point_world: the place point, (3,) [m].
+        radius_m: horizontal radius of the kept disc [m].
+        surface_height_m: height of the surface, as perceived before [m].
+        surface_band_m: half-thickness of the kept surface layer [m].
 
     Returns:
         A new frame; colour, intrinsics and pose unchanged.
     """
     cloud = point_cloud(frame, stride=1)
-    offset = cloud.points_world[..., :2] - np.asarray(center_xy_world)[:2]
+    points = cloud.points_world
+    offset = points[..., :2] - np.asarray(place_point_world)[:2]
     with np.errstate(invalid="ignore"):
-        keep = cloud.valid & (np.einsum("...i,...i->...", offset, offset) <= radius_m**2)
+        near = np.einsum("...i,...i->...", offset, offset) <= radius_m**2
+        on_surface = np.abs(points[..., 2] - surface_height_m) <= surface_band_m
+    keep = cloud.valid & (near | on_surface)
     depth = np.where(keep, frame.depth_m, np.float32(0.0)).astype(np.float32)
     return dataclasses.replace(frame, depth_m=depth)
 
@@ -202,13 +219,7 @@ class Place(SequencedSkill[PlaceParams]):
                 raise SkillSetupError(self.name, str(exc)) from exc
         shared = robot.perception
         self._perception = Perception(
-            dataclasses.replace(
-                shared.params,
-                correction="extent",
-                min_valid_fraction=min(
-                    shared.params.min_valid_fraction, _MIN_VALID_FRACTION_CROPPED
-                ),
-            ),
+            dataclasses.replace(shared.params, correction="extent"),
             appearance=shared.appearance,
         )
 
@@ -307,7 +318,13 @@ class Place(SequencedSkill[PlaceParams]):
             return bool(max(abs(float(v)) for v in speeds) < _HEAD_STILL_RADPS)
 
         def standing() -> str | None:
-            frame = crop_to_disc(hsr.rgbd(), place_point[:2], p.view_radius_m)
+            frame = crop_to_place(
+                hsr.rgbd(),
+                place_point,
+                radius_m=p.view_radius_m,
+                surface_height_m=target.table_height_m,
+                surface_band_m=_SURFACE_BAND_M,
+            )
             seen = self._perception.segment(frame, rng=self.context.rng)
             return standing_problem(
                 seen,
