@@ -9,16 +9,14 @@ import numpy as np
 import pytest
 
 from executive.rig import Rig
-from skills.context import RobotHandles
 from skills.failure import FailureReason
 from skills.steps import RUNNING, CheckStep, GoalStep, StepStatus, WaitStep
+from tests.skills.fake_robot import FakeServer, fake_robot
 from tests.skills.robot_rig import TICK_S, SkillDriver, module_rig
 from world.wholebody_goals import (
     ArmConfigurationGoal,
-    Goal,
     GoalState,
     MotionOutcome,
-    MotionResult,
 )
 
 #: Arm joints reach a configuration goal within its tolerance (the goal's own
@@ -34,54 +32,6 @@ OUTCOME_REASONS = {
     MotionOutcome.UNREACHABLE: FailureReason.UNREACHABLE,
     MotionOutcome.PREEMPTED: FailureReason.CONTROLLER_ERROR,
 }
-
-
-class FakeServer:
-    """The client side of the whole-body server: goals in, a settable result out."""
-
-    def __init__(self) -> None:
-        self.state = GoalState.IDLE
-        self.result: MotionResult | None = None
-        self.goals: list[Goal] = []
-        self.cancels = 0
-
-    def send_goal(self, goal: Goal) -> None:
-        self.goals.append(goal)
-        self.state = GoalState.ACTIVE
-        self.result = None
-
-    def cancel(self) -> None:
-        self.cancels += 1
-        if self.state is GoalState.ACTIVE:
-            self.finish(MotionOutcome.PREEMPTED, "cancelled by the client")
-
-    def finish(self, outcome: MotionOutcome, message: str) -> None:
-        self.state = GoalState.DONE
-        self.result = MotionResult(
-            outcome=outcome, message=message, time_s=0.0, error_m=0.0, base_travel_m=0.0
-        )
-
-
-class FakeHSR:
-    """Counts safety holds."""
-
-    def __init__(self) -> None:
-        self.holds = 0
-
-    def hold(self) -> None:
-        self.holds += 1
-
-
-def fake_robot(server: FakeServer | None = None) -> RobotHandles:
-    """Robot handles with a fake server and HSR (the other handles unused)."""
-    nothing = cast(Any, None)
-    return RobotHandles(
-        hsr=cast(Any, FakeHSR()),
-        server=cast(Any, server or FakeServer()),
-        perception=nothing,
-        library=nothing,
-        kinematics=nothing,
-    )
 
 
 def _goal() -> ArmConfigurationGoal:

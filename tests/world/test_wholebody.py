@@ -292,3 +292,27 @@ def test_jacobian_matches_finite_differences(rig) -> None:
                 np.testing.assert_allclose(
                     jac[:3, k], linear, atol=FD_TOL, err_msg=f"{frame}/{joint}"
                 )
+
+
+def test_cancel_stops_the_robot_within_0_2_s(rig) -> None:
+    sim, hsr, server = rig
+    sim.reset(0)
+    _run(sim, server, BasePoseGoal(x_m=0.0, y_m=0.0, yaw_rad=np.pi))
+    _run(sim, server, ArmConfigurationGoal(positions=PREGRASP, name="pregrasp"))
+    goal = np.array([-1.2, -0.078, SAFE_Z_M])  # far: the arm stretches, the base joins
+    server.send_goal(
+        FollowMotionGoal(motion=LinearMotion(), goal_world=goal, duration_s=10.0)
+    )
+    while server.feedback is None or np.linalg.norm(hsr.base_velocity()[:2]) < 0.03:
+        assert server.state is GoalState.ACTIVE
+        sim.advance(0.05)
+    server.cancel()
+    assert server.result is not None
+    assert server.result.outcome is MotionOutcome.PREEMPTED
+    sim.advance(STOP_WITHIN_S)
+    assert np.linalg.norm(hsr.base_velocity()[:2]) < STOPPED_MPS
+    arm = hsr.joint_velocities(ARM)
+    assert np.max(np.abs(arm)) < STOPPED_RADPS
+    # It stays stopped.
+    sim.advance(0.5)
+    assert np.linalg.norm(hsr.base_velocity()[:2]) < STOPPED_MPS
