@@ -82,6 +82,7 @@ class HSRKinematics:
             self._q_index[name] = joint.idx_q
             self._v_index[name] = joint.idx_v
         self._frame_ids = {f.name: i for i, f in enumerate(self.model.frames)}
+        self._column_cache: dict[tuple[str, ...], tuple[list[int], int | None]] = {}
 
     @property
     def frame_names(self) -> tuple[str, ...]:
@@ -172,3 +173,44 @@ class HSRKinematics:
                 col += TORSO_LIFT_RATIO * J_full[:, self._v_index[TORSO_JOINT]]
             columns.append(col)
         return np.column_stack(columns) if columns else np.zeros((6, 0))
+
+    def pose_and_jacobian(
+        self,
+        frame: str,
+        q: NDArray[np.float64],
+        joints: Sequence[str] = ARM_JOINTS,
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Pose and Jacobian of ``frame`` from one kinematics pass (controller path).
+
+        Args:
+            frame: a link, site or alias name.
+            q: a configuration from :meth:`configuration`.
+            joints: the Jacobian's columns, in order.
+
+        Returns:
+            ``T_world_frame`` (4, 4) and ``J`` (6, len(joints)), as
+            :meth:`frame_pose` and :meth:`frame_jacobian` give them.
+        """
+        fid = self.frame_id(frame)
+        columns, lift = self._columns(tuple(joints))
+        # computeFrameJacobian runs the forward kinematics itself; the frame's
+        # placement then costs one product, not a pass over every frame.
+        J_full = pin.computeFrameJacobian(
+            self.model, self._data, q, fid, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+        )
+        jac = J_full[:, columns]
+        if lift is not None:
+            jac[:, lift] += TORSO_LIFT_RATIO * J_full[:, self._v_index[TORSO_JOINT]]
+        placement = pin.updateFramePlacement(self.model, self._data, fid)
+        return np.asarray(placement.homogeneous).copy(), jac
+
+    def _columns(self, joints: tuple[str, ...]) -> tuple[list[int], int | None]:
+        cached = self._column_cache.get(joints)
+        if cached is None:
+            for name in joints:
+                if name not in self.joint_names:
+                    raise UnknownNameError("joint", name, self.joint_names)
+            lift = joints.index(ARM_JOINTS[0]) if ARM_JOINTS[0] in joints else None
+            cached = ([self._v_index[n] for n in joints], lift)
+            self._column_cache[joints] = cached
+        return cached

@@ -256,7 +256,7 @@ class WholeBodyServer:
     def _accumulate_base_travel(self) -> None:
         pose = self._hsr.base_pose()
         xy = np.array([pose.x_m, pose.y_m])
-        self._base_travel += float(np.linalg.norm(xy - self._last_base_xy))
+        self._base_travel += _norm(xy - self._last_base_xy)
         self._last_base_xy = xy
 
     def _finish(self, outcome: MotionOutcome, message: str, error_m: float) -> None:
@@ -302,9 +302,11 @@ class WholeBodyServer:
         )
 
     def _grasp_point(self) -> tuple[FloatArray, FloatArray, dict[str, float]]:
+        """Grasp-point pose, arm Jacobian (6, 5) and the joint positions, now."""
         positions = self._positions()
         q = self._kin.configuration(positions)
-        return self._kin.frame_pose(GRASP_SITE, q), q, positions
+        T, jac = self._kin.pose_and_jacobian(GRASP_SITE, q, ARM_JOINTS)
+        return T, jac, positions
 
     # ------------------------------------------------------- follow motion
     def _start_follow(self, goal: FollowMotionGoal) -> None:
@@ -347,7 +349,7 @@ class WholeBodyServer:
 
     def _update_follow(self, goal: FollowMotionGoal, time_s: float) -> None:
         p = self.params
-        T_wg, q, positions = self._grasp_point()
+        T_wg, jac, positions = self._grasp_point()
         executed = T_wg[:3, 3]
         R_wf = self._T_world_frame[:3, :3]
         t_wf = self._T_world_frame[:3, 3]
@@ -355,14 +357,13 @@ class WholeBodyServer:
         planned_frame, velocity_frame = goal.motion.step(self._period, executed_frame)
         planned = R_wf @ planned_frame + t_wf
         velocity = R_wf @ velocity_frame + p.position_gain * (planned - executed)
-        speed = float(np.linalg.norm(velocity))
+        speed = _norm(velocity)
         if speed > p.max_hand_speed_mps:
             velocity *= p.max_hand_speed_mps / speed
         omega = p.orientation_gain * rotation_error(self._R_desired, T_wg[:3, :3])
-        omega_norm = float(np.linalg.norm(omega))
+        omega_norm = _norm(omega)
         if omega_norm > p.max_rotation_speed_radps:
             omega *= p.max_rotation_speed_radps / omega_norm
-        jac = self._kin.frame_jacobian(GRASP_SITE, q, ARM_JOINTS)
         sigma_min = float(np.linalg.svd(jac[:3], compute_uv=False)[-1])
         m_cap = (
             capability(sigma_min, p.sigma_low, p.sigma_high) if goal.use_base else 1.0
@@ -392,8 +393,8 @@ class WholeBodyServer:
             planned, executed, m_cap=m_cap, sigma_min=sigma_min, phase=goal.motion.phase
         )
 
-        self._error = float(np.linalg.norm(goal.goal_world - executed))
-        lag = float(np.linalg.norm(planned - executed))
+        self._error = _norm(goal.goal_world - executed)
+        lag = _norm(planned - executed)
         elapsed = time_s - self._t0
         if lag > goal.tracking_limit_m:
             self._finish(
@@ -530,7 +531,7 @@ class WholeBodyServer:
         limits = self._hsr.spec.base
         pose = self._hsr.base_pose()
         delta = np.array([goal.x_m - pose.x_m, goal.y_m - pose.y_m])
-        distance = float(np.linalg.norm(delta))
+        distance = _norm(delta)
         yaw_error = wrap_angle(goal.yaw_rad - pose.yaw_rad)
         # Fastest speed that can still stop at the goal within the acceleration.
         speed = min(
@@ -555,7 +556,7 @@ class WholeBodyServer:
         here = np.array([pose.x_m, pose.y_m, 0.0])
         self._feedback_now(target, here)
         self._error = distance
-        moving = float(np.linalg.norm(self._hsr.base_velocity()[:2]))
+        moving = _norm(self._hsr.base_velocity()[:2])
         elapsed = time_s - self._t0
         if (
             distance < goal.tolerance_m
@@ -579,3 +580,9 @@ class WholeBodyServer:
 
 def _within(value: float, limits: tuple[float, float]) -> bool:
     return limits[0] - 1e-9 <= value <= limits[1] + 1e-9
+
+
+def _norm(vector: FloatArray) -> float:
+    # np.linalg.norm costs several microseconds of overhead per call on these
+    # 2- and 3-vectors; the control loop calls it a handful of times per period.
+    return math.sqrt(float(vector @ vector))

@@ -316,3 +316,19 @@ def test_cancel_stops_the_robot_within_0_2_s(rig) -> None:
     # It stays stopped.
     sim.advance(0.5)
     assert np.linalg.norm(hsr.base_velocity()[:2]) < STOPPED_MPS
+
+
+def test_one_pass_pose_and_jacobian_match_the_separate_ones(rig) -> None:
+    kin = rig[2]._kin
+    rng = np.random.default_rng(11)
+    joints = ("odom_x", "odom_y", "odom_t", *ARM, "head_pan_joint", "head_tilt_joint")
+    for _ in range(10):
+        positions = {j: float(rng.uniform(-0.6, 0.0)) for j in joints}
+        positions["arm_lift_joint"] = float(rng.uniform(0.0, 0.6))
+        q = kin.configuration(positions)
+        for frame in ("grasp_point", "head_rgbd_sensor"):
+            T, jac = kin.pose_and_jacobian(frame, q, joints)
+            np.testing.assert_allclose(T, kin.frame_pose(frame, q), atol=1e-12)
+            np.testing.assert_allclose(
+                jac, kin.frame_jacobian(frame, q, joints), atol=1e-12
+            )
