@@ -13,8 +13,10 @@ after ``stop(INVALID)`` the server has no active goal and, within
 
 from __future__ import annotations
 
+import textwrap
 from collections.abc import Iterator
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import py_trees
@@ -23,8 +25,13 @@ from numpy.typing import NDArray
 from py_trees.behaviour import Behaviour
 from py_trees.common import Status
 
+from common.errors import ConfigError
+from executive.builder import build_tree
+from executive.errors import SkillParamsError
+from executive.registry import default_registry
 from executive.rig import Rig, cached_rig
 from executive.runner import SimClock
+from executive.trees import load_tree
 from skills.context import RobotHandles, SkillContext
 from skills.failure import Failure
 from skills.keys import TARGET_POSE
@@ -229,3 +236,79 @@ def preempt_while_moving(
 def module_rig() -> Iterator[Rig]:
     """Body of a module-scoped rig fixture: the process's cached rig."""
     yield cached_rig(SCENE, OBJECT)
+
+
+# ------------------------------------------------------------ tree files
+
+
+def one_skill_tree(folder: Path, skill: str, params_yaml: str) -> Path:
+    """Write a tree file with one skill leaf; its ``params:`` lines start at 8.
+
+    Args:
+        folder: where to write ``tree.yaml``.
+        skill: the registered skill name.
+        params_yaml: the params, one ``key: value`` per line (no indent).
+    """
+    params = textwrap.indent(textwrap.dedent(params_yaml).strip(), " " * 8)
+    text = (
+        "name: one_skill\n"  # 1
+        "root:\n"  # 2
+        "  sequence: only\n"  # 3
+        "  memory: true\n"  # 4
+        "  children:\n"  # 5
+        f"    - skill: {skill}\n"  # 6
+        "      params:\n"  # 7
+        f"{params}\n"  # 8 ...
+    )
+    path = folder / "tree.yaml"
+    path.write_text(text)
+    return path
+
+
+#: The first line of the params in :func:`one_skill_tree`.
+PARAMS_LINE = 8
+
+
+def load_one_skill(path: Path) -> Skill[object]:
+    """Load and build a :func:`one_skill_tree` with the default registry.
+
+    Returns:
+        The skill leaf (its inputs count as provided by the run).
+    """
+    registry = default_registry()
+    keys = {k for name in registry for k in registry.get(name).INPUTS.values()}
+    root = build_tree(load_tree(path, registry=registry, provided_keys=keys), registry)
+    (leaf,) = root.children
+    assert isinstance(leaf, Skill)
+    return leaf
+
+
+def assert_param_error(
+    folder: Path, skill: str, params_yaml: str, *, line: int, mentions: str
+) -> SkillParamsError:
+    """Loading the params fails before any tick: a ConfigError with file and line."""
+    path = one_skill_tree(folder, skill, params_yaml)
+    with pytest.raises(SkillParamsError) as caught:
+        load_one_skill(path)
+    error = caught.value
+    assert isinstance(error, ConfigError)
+    assert error.source == str(path)
+    assert error.line == line
+    assert mentions in str(error)
+    assert str(error).startswith(f"{path}:{line}: ")
+    return error
+
+
+# -------------------------------------------------------------- pick-up
+
+
+def pick_up(driver: SkillDriver) -> None:
+    """Detect, align, pregrasp and grasp with default params; each must succeed."""
+    from skills.align import Align
+    from skills.detect import Detect
+    from skills.grasp import Grasp
+    from skills.pregrasp import Pregrasp
+
+    for skill in (Detect(), Align(), Pregrasp(), Grasp()):
+        status = driver.run_skill(skill)
+        assert status == Status.SUCCESS, f"{skill!r}: {skill.feedback_message}"
