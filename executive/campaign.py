@@ -61,6 +61,7 @@ class CampaignSpec:
         name: campaign name, used in the report.
         task: the task tree file, relative to the campaign file's directory or to
             ``configs/`` (first match wins), or absolute.
+        args: values for the tree's arguments, the same for every trial.
         scenes: scene names (``configs/scenes/<name>.yaml``).
         objects: object ids (``configs/objects/<id>.yaml``).
         seeds: the per-trial seeds, used for every (scene, object) cell, so each
@@ -76,6 +77,7 @@ class CampaignSpec:
 
     name: str
     task: str
+    args: dict[str, str | int | float | bool] = field(default_factory=dict)
     scenes: Annotated[tuple[str, ...], Field(min_length=1)]
     objects: Annotated[tuple[str, ...], Field(min_length=1)]
     seeds: Annotated[tuple[int, ...], Field(min_length=1)]
@@ -97,6 +99,7 @@ class TrialSpec:
         index: trial number within its cell, from 0.
         seed: the trial's seed.
         max_sim_time_s: sim-time budget [s].
+        args: the tree's arguments.
         rrd: where to write the trial's Rerun recording, or ``None``.
         rrd_policy: keep the recording for every trial or only failed ones.
     """
@@ -108,6 +111,7 @@ class TrialSpec:
     index: int
     seed: int
     max_sim_time_s: float
+    args: tuple[tuple[str, str | int | float | bool], ...] = ()
     rrd: str | None = None
     rrd_policy: RrdPolicy = "none"
 
@@ -223,6 +227,7 @@ def plan_trials(
                         index=index,
                         seed=seed,
                         max_sim_time_s=spec.max_sim_time_s,
+                        args=tuple(sorted(spec.args.items())),
                         rrd=rrd,
                         rrd_policy=rrd_policy,
                     )

@@ -35,6 +35,7 @@ def run_campaign_trial(trial: TrialSpec) -> dict[str, Any]:
             scene=trial.scene,
             object=trial.object,
             seed=trial.seed,
+            args=dict(trial.args),
             budget_s=trial.max_sim_time_s,
             rrd=rrd,
         )

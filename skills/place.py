@@ -301,7 +301,6 @@ class Place(SequencedSkill[PlaceParams]):
                 duration_s=p.withdraw_s,
                 orientation_world=orientation,
                 tolerance_m=p.tolerance_m,
-                use_base=False,
             )
 
         def look() -> None:
