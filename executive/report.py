@@ -287,6 +287,32 @@ def write_report(
         lines.append(f"| {robot} | {ref} | {count} |")
     lines.append("")
 
+    timed = [r for r in results if r.get("status") != "error" and r.get("wall_time_s")]
+    if timed:
+        sim = np.array([float(r.get("sim_time_s", 0.0)) for r in timed])
+        wall = np.array([float(r["wall_time_s"]) for r in timed])
+        travel = np.array([float(r.get("base_travel_m", 0.0)) for r in timed])
+        lines.append("## Time and motion")
+        lines.append("")
+        lines.append(
+            f"- Sim time per trial: mean {sim.mean():.1f} s (max {sim.max():.1f} s); "
+            f"wall time per trial in its worker: mean {wall.mean():.2f} s "
+            f"(max {wall.max():.2f} s): {sim.sum() / wall.sum():.1f}x faster than "
+            "real time."
+        )
+        whole_body = sum(
+            1
+            for r in timed
+            if float((r.get("paths") or {}).get("min_m_cap", 1.0)) < 1.0
+        )
+        lines.append(
+            f"- Base travel (alignment, whole-body motion, retreat): mean "
+            f"{travel.mean():.3f} m. Whole-body motion (m_cap < 1, the base joining "
+            f"the arm) happened in {whole_body} / {len(timed)} trials; the others "
+            "were reached by the arm alone after alignment."
+        )
+        lines.append("")
+
     errors = [r for r in results if r.get("status") == "error"]
     if errors:
         lines.append("## Errors")
