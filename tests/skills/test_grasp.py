@@ -124,6 +124,31 @@ def test_closing_on_nothing_is_a_missed_grasp(rig: Rig) -> None:
     assert not py_trees.blackboard.Blackboard.exists("/" + GRASP_WIDTH)
 
 
+@pytest.mark.parametrize(
+    ("position", "use_base", "by"),
+    [
+        ((1.20, 0.078, 0.775), False, "the arm alone"),  # 0.4 m beyond the arm
+        ((0.60, 0.078, 1.60), True, "the base"),  # above the lift's reach
+    ],
+)
+def test_a_target_out_of_reach_is_unreachable_before_moving(
+    rig: Rig, position: tuple[float, float, float], use_base: bool, by: str
+) -> None:
+    driver = SkillDriver(rig, seed=0, placement=EMPTY_TABLE)
+    set_target(dataclasses.replace(_nothing_there(), position_world=np.array(position)))
+    assert driver.run_skill(Pregrasp()) == Status.SUCCESS
+    arm = rig.robot.hsr.joint_positions()
+    grasp = Grasp(params=GraspParams(use_base=use_base))
+    driver.setup(grasp)
+    assert _phases(driver, grasp) == ["open", "approach"]
+    failure = assert_fresh_failure(grasp, driver.sim.time_s)
+    assert failure.reason is FailureReason.UNREACHABLE
+    assert failure.message.startswith("approach: ")
+    assert f"not reachable with {by}" in failure.message
+    # Refused by the reach check, not found out by running into it.
+    np.testing.assert_allclose(rig.robot.hsr.joint_positions(), arm, atol=0.01)
+
+
 def test_no_primitive_for_the_context_fails_typed(rig: Rig, tmp_path: Path) -> None:
     library = tmp_path / "library.yaml"
     primitive = REPO_ROOT / "configs" / "primitives" / "sideways_grasp_dining.yaml"
