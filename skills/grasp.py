@@ -82,6 +82,10 @@ class GraspParams:
         min_contact_N: each finger must press with at least this force [N].
         tolerance_m: position tolerance of the motions [m].
         use_base: let the base join near singularity (eqs. 3-5).
+        min_height_above_table_m: grasp no lower than this above the detected
+            table top [m]; 0 grasps at the detected position as the paper did, a few
+            centimetres keep the hand (which reaches 2 cm below the grasp point) off
+            the table on low objects.
     """
 
     __pydantic_config__ = SPEC_CONFIG
@@ -97,6 +101,7 @@ class GraspParams:
     min_contact_N: float = 0.5
     tolerance_m: float = 0.01
     use_base: bool = True
+    min_height_above_table_m: float = 0.0
 
 
 class Grasp(SequencedSkill[GraspParams]):
@@ -148,6 +153,9 @@ class Grasp(SequencedSkill[GraspParams]):
                 ),
             )
         grasp_point = np.array(target.position_world)
+        grasp_point[2] = max(
+            grasp_point[2], target.table_height_m + p.min_height_above_table_m
+        )
         yaw = hsr.base_pose().yaw_rad
         orientation = grasp_orientation(yaw)
         approach_dir = orientation[:, 2]  # the palm's z axis, horizontal forward

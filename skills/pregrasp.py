@@ -8,7 +8,7 @@ so the hand does not sweep through the table.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from types import MappingProxyType
 
@@ -35,6 +35,10 @@ class PregraspParams:
         low_surface_below_m: surfaces lower than this are low [m].
         high: configuration for high surfaces (``configs/robots/hsrb.yaml``).
         low: configuration for low surfaces.
+        high_via: a configuration passed through on the way to ``high``, or
+            ``None``.
+        low_via: the same for ``low``; the default raises the lift first so the
+            arm's swing down to the low pregrasp passes above the objects.
         tolerance_rad: joint tolerance [rad or m].
         timeout_s: sim-time budget [s].
     """
@@ -44,6 +48,8 @@ class PregraspParams:
     low_surface_below_m: float = 0.55
     high: str = "pregrasp_high"
     low: str = "pregrasp_low"
+    high_via: str | None = None
+    low_via: str | None = "pregrasp_low_via"
     tolerance_rad: float = 0.01
     timeout_s: float = 20.0
 
@@ -56,8 +62,11 @@ class Pregrasp(SequencedSkill[PregraspParams]):
     REPR_PARAMS = ("surface", "high", "low")
 
     def on_robot_setup(self, robot: RobotHandles) -> None:
-        """Check both configurations exist in the robot file."""
-        for name in (self.params.high, self.params.low):
+        """Check the configurations exist in the robot file."""
+        p = self.params
+        for name in (p.high, p.low, p.high_via, p.low_via):
+            if name is None:
+                continue
             try:
                 robot.hsr.configuration(name)
             except UnknownNameError as exc:
@@ -68,16 +77,21 @@ class Pregrasp(SequencedSkill[PregraspParams]):
         target = self.read("target", Target)
         p = self.params
         cls = surface_class(p.surface, target.table_height_m, p.low_surface_below_m)
-        name = p.low if cls == "low" else p.high
+        name, via = (p.low, p.low_via) if cls == "low" else (p.high, p.high_via)
+        names = (name,) if via is None else (via, name)
+        return tuple(GoalStep(f"to {n}", self._goal_for(n)) for n in names)
+
+    def _goal_for(self, name: str) -> Callable[[], ArmConfigurationGoal]:
+        hsr = self.robot.hsr
         positions = {
             j: v
-            for j, v in self.robot.hsr.configuration(name).items()
-            if j in self.robot.hsr.commandable_joints
+            for j, v in hsr.configuration(name).items()
+            if j in hsr.commandable_joints
         }
         goal = ArmConfigurationGoal(
             positions=positions,
             name=name,
-            tolerance=p.tolerance_rad,
-            timeout_s=p.timeout_s,
+            tolerance=self.params.tolerance_rad,
+            timeout_s=self.params.timeout_s,
         )
-        return (GoalStep(f"to {name}", lambda: goal),)
+        return lambda: goal

@@ -515,10 +515,14 @@ class WholeBodyServer:
                 self._error,
             )
         elif s >= 1.0 and self._stalled(time_s, self._error, _CONFIG_STALL_RAD):
+            # Every target is within its limits (checked at the start), so a joint
+            # that stops short is blocked: a collision sensed as following error,
+            # the way the real robot's servos detect one.
             worst = max(errors, key=lambda j: errors[j])
             self._finish(
-                MotionOutcome.JOINT_LIMIT,
-                f"{goal.name!r}: {worst} stopped {errors[worst]:.3f} from its target",
+                MotionOutcome.COLLISION,
+                f"{goal.name!r}: {worst} blocked {errors[worst]:.3f} from its target "
+                "(following error)",
                 self._error,
             )
 

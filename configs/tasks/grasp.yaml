@@ -7,6 +7,7 @@ name: grasp
 description: Detect, align, pregrasp, grasp with whole-body motion, retreat (the paper's pick-up)
 args:
   correction: none      # grasp point: "none" = eq. 8 visible centroid, "extent" = box centre
+  min_grasp_height_m: 0.0   # grasp no lower than this above the table (0: as detected)
 success: held
 root:
   sequence: pick_up
@@ -22,5 +23,6 @@ root:
     - skill: align
     - skill: pregrasp
     - skill: grasp
+      params: {min_height_above_table_m: "{min_grasp_height_m}"}
     - skill: retreat
     - skill: object_held
