@@ -58,7 +58,14 @@ configurations:                   # [m] for arm_lift_joint, [rad] otherwise
   # reaches 0.52-0.68 m ahead only on this branch. Found with the whole-body
   # server's reach check (docs/wholebody.md).
   pregrasp_high: {arm_lift_joint: 0.187, arm_flex_joint: -0.025, arm_roll_joint: 0.0, wrist_flex_joint: -1.546, wrist_roll_joint: 0.0}
+  # Carrying a held object to a high surface (pick_and_place.yaml): pregrasp_high
+  # with the lift 0.10 m higher, so an object held up to 0.15 m above its bottom
+  # clears the table top while the base drives in.
+  preplace_high: {arm_lift_joint: 0.287, arm_flex_joint: -0.025, arm_roll_joint: 0.0, wrist_flex_joint: -1.546, wrist_roll_joint: 0.0}
   pregrasp_low: {arm_lift_joint: 0.584, arm_flex_joint: -2.566, arm_roll_joint: 0.0, wrist_flex_joint: 0.995, wrist_roll_joint: 0.0}
+  # On the way to pregrasp_low: the lift rises first with the arm up, so the arm's
+  # swing forward and down passes above the objects on a low table.
+  pregrasp_low_via: {arm_lift_joint: 0.584, arm_flex_joint: 0.0, arm_roll_joint: 0.0, wrist_flex_joint: -1.57, wrist_roll_joint: 0.0}
   pregrasp_dining_table: {arm_lift_joint: 0.16, arm_flex_joint: -0.4, arm_roll_joint: 0.0, wrist_flex_joint: -1.17, wrist_roll_joint: 0.0}
   pregrasp_coffee_table: {arm_lift_joint: 0.1, arm_flex_joint: -1.4, arm_roll_joint: 0.0, wrist_flex_joint: -0.17, wrist_roll_joint: 0.0}
   head_neutral: {head_pan_joint: 0.0, head_tilt_joint: 0.0}
