@@ -16,6 +16,7 @@ from py_trees.common import Status
 
 from common import SPEC_CONFIG
 from skills.context import RobotHandles, SkillContext
+from skills.errors import SkillSetupError
 from skills.failure import FailureReason
 from skills.keys import TARGET_POSE
 from skills.skill import Skill
@@ -73,8 +74,6 @@ class Detect(Skill[DetectParams]):
         self._robot: RobotHandles = context.require_robot(self.name)
         shared = self._robot.perception
         if self.params.object is not None and shared.appearance is None:
-            from skills.errors import SkillSetupError
-
             raise SkillSetupError(
                 self.name,
                 f"looking for {self.params.object!r} needs an appearance model in "
