@@ -56,6 +56,12 @@ __all__ = ("Place", "PlaceParams", "crop_to_place", "standing_problem")
 
 #: The head counts as still below this joint speed [rad/s].
 _HEAD_STILL_RADPS = 0.02
+#: Share of the checked points the supporting plane must hold. The crop keeps the
+#: surface layer in the whole view, so the surface holds most of what is left
+#: (measured: 75-95 %); the flat top of a box seen from close above holds about
+#: 10 %, enough to pass perception's 5 % and, being higher, to be taken for the
+#: surface.
+_MIN_SURFACE_FRACTION = 0.3
 #: Half-thickness of the surface layer the check keeps in view [m]: the plane's
 #: measured height is within a few millimetres of the one seen at detection, and
 #: the withdrawn hand's lowest parts stay more than 2 cm above the surface.
@@ -88,10 +94,9 @@ class PlaceParams:
             the place point [m].
         max_offset_m: the object must stand this close (horizontally) to the
             place point [m].
-        height_tolerance: its perceived height may differ from the height it had
-            when picked up by this share [-] (perception's box heights of one
-            object seen from different places differ by up to ~15 %; a box on its
-            side or a can on its flank differs by 30 % or more).
+        size_tolerance: each perceived extent (long side, short side, height)
+            may differ from the one seen at the pick-up by this share [-] ...
+        size_tolerance_m: ... or by this much, whichever is larger [m].
         tolerance_m: position tolerance of the motions [m].
     """
 
@@ -109,16 +114,17 @@ class PlaceParams:
     withdraw_m: float = 0.20
     withdraw_s: float = 2.5
     view_radius_m: float = 0.15
-    max_offset_m: float = 0.08
-    height_tolerance: float = 0.3
+    max_offset_m: float = 0.10
+    size_tolerance: float = 0.25
+    size_tolerance_m: float = 0.02
     tolerance_m: float = 0.01
 
     def __post_init__(self) -> None:
         """Validate ranges."""
         if min(self.above_m, self.release_height_m) < 0.0:
             raise ValueError("above_m and release_height_m must be >= 0")
-        if not 0.0 < self.height_tolerance < 1.0:
-            raise ValueError("height_tolerance must be in (0, 1)")
+        if not 0.0 < self.size_tolerance < 1.0 or self.size_tolerance_m < 0.0:
+            raise ValueError("need 0 < size_tolerance < 1 and size_tolerance_m >= 0")
         if not 0.0 < self.max_offset_m <= self.view_radius_m:
             raise ValueError("need 0 < max_offset_m <= view_radius_m")
         if self.withdraw_m <= 0.0:
@@ -165,19 +171,27 @@ def crop_to_place(
 def standing_problem(
     seen: Segmentation | NotDetected,
     place_point_world: NDArray[np.float64],
-    picked_height_m: float,
+    picked_size_m: NDArray[np.float64],
     *,
     max_offset_m: float,
-    height_tolerance: float,
+    size_tolerance: float,
+    size_tolerance_m: float,
 ) -> str | None:
     """Whether perception shows the object standing at the place point.
+
+    The object nearest the place point must be there and have the extents it had
+    when it was picked up (longer and shorter footprint side, height): an object
+    on its side swaps its height with a footprint side.
 
     Args:
         seen: the segmentation of the view around the place point.
         place_point_world: where the object was put, (3,) [m].
-        picked_height_m: its perceived height when it was picked up [m].
+        picked_size_m: its perceived extents when it was picked up (long side,
+            short side, height), (3,) [m].
         max_offset_m: the nearest object must be this close horizontally [m].
-        height_tolerance: and its height within this share of ``picked_height_m``.
+        size_tolerance: each extent may differ by this share of the picked one
+            [-] ...
+        size_tolerance_m: ... or by this much, whichever is larger [m].
 
     Returns:
         ``None`` when it stands, else what was seen, one sentence.
@@ -194,13 +208,19 @@ def standing_problem(
     nearest = int(np.argmin(offsets))
     if offsets[nearest] > max_offset_m:
         return f"the nearest object is {offsets[nearest]:.3f} m from the place point"
-    height = float(seen.candidates[nearest].box.size_m[2])
-    if abs(height - picked_height_m) > height_tolerance * picked_height_m:
+    size = np.asarray(seen.candidates[nearest].box.size_m, dtype=np.float64)
+    picked = np.asarray(picked_size_m, dtype=np.float64)
+    allowed = np.maximum(size_tolerance * picked, size_tolerance_m)
+    if np.any(np.abs(size - picked) > allowed):
         return (
-            f"it looks {height * 1000:.0f} mm tall, it was "
-            f"{picked_height_m * 1000:.0f} mm when picked up"
+            f"it looks {_mm(size)} (long x short x high), it was {_mm(picked)} "
+            "when picked up"
         )
     return None
+
+
+def _mm(size_m: NDArray[np.float64]) -> str:
+    return " x ".join(f"{1000 * float(v):.0f}" for v in size_m) + " mm"
 
 
 class Place(SequencedSkill[PlaceParams]):
@@ -218,8 +238,16 @@ class Place(SequencedSkill[PlaceParams]):
             except UnknownNameError as exc:
                 raise SkillSetupError(self.name, str(exc)) from exc
         shared = robot.perception
+        params = shared.params
         self._perception = Perception(
-            dataclasses.replace(shared.params, correction="extent"),
+            dataclasses.replace(
+                params,
+                correction="extent",
+                plane=dataclasses.replace(
+                    params.plane,
+                    min_fraction=max(params.plane.min_fraction, _MIN_SURFACE_FRACTION),
+                ),
+            ),
             appearance=shared.appearance,
         )
 
@@ -303,6 +331,20 @@ class Place(SequencedSkill[PlaceParams]):
                 tolerance_m=p.tolerance_m,
             )
 
+        def down_again() -> FollowMotionGoal:
+            # After a drop, back to the height the object was carried at: a hand
+            # left higher hides the place from the head camera (measured: 15 cm
+            # up and 20 cm back, it hid the noodle box entirely).
+            here = robot.server.grasp_point_world()
+            return FollowMotionGoal(
+                motion=LinearMotion(),
+                goal_world=here - np.array([0.0, 0.0, p.release_height_m]),
+                duration_s=p.lower_s,
+                orientation_world=orientation,
+                tolerance_m=p.tolerance_m,
+                use_base=False,
+            )
+
         def look() -> None:
             pose = hsr.base_pose()
             positions = dict(hsr.joint_state().positions)
@@ -328,12 +370,13 @@ class Place(SequencedSkill[PlaceParams]):
             return standing_problem(
                 seen,
                 place_point,
-                float(target.size_m[2]),
+                target.size_m,
                 max_offset_m=p.max_offset_m,
-                height_tolerance=p.height_tolerance,
+                size_tolerance=p.size_tolerance,
+                size_tolerance_m=p.size_tolerance_m,
             )
 
-        return (
+        steps: list[Step] = [
             GoalStep("approach", approach),
             GoalStep("lower", lower),
             CheckStep("still held", still_held, FailureReason.SLIP),
@@ -344,6 +387,11 @@ class Place(SequencedSkill[PlaceParams]):
                 max_s=p.release_s,
             ),
             GoalStep("withdraw", withdraw),
+        ]
+        if p.release_height_m > 0.0:
+            steps.append(GoalStep("hand down", down_again))
+        steps += [
             WaitStep("look", look, until=head_still, min_s=0.3, max_s=1.5),
             CheckStep("verify standing", standing, FailureReason.KNOCKED_OVER),
-        )
+        ]
+        return steps

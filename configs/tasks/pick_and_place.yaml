@@ -31,6 +31,7 @@ root:
       params: {offset_m: ["{place_forward_m}", "{place_left_m}"]}
     - skill: pregrasp
       name: preplace
+      params: {high: preplace_high}
       in: {target: place_target}
     - skill: align
       name: align_to_place
