@@ -55,7 +55,7 @@ def test_process_pool_ray_and_a_resumed_run_agree(tmp_path: Path) -> None:
     assert ray_run.errors == 0
     # Resumed: one trial first, then the rest in a second call.
     run_campaign(
-        trials[:2], tmp_path / "resumed", trial_fn=run_campaign_trial, progress=False
+        trials[:1], tmp_path / "resumed", trial_fn=run_campaign_trial, progress=False
     )
     again = run_campaign(
         trials, tmp_path / "resumed", trial_fn=run_campaign_trial, progress=False
