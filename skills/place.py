@@ -3,12 +3,14 @@
 The place primitive (from the library, chosen by context; the library gives the
 grasp approach: one primitive, two skills) brings the object above the place
 point; a straight move lowers it until it is where it was when picked up (its
-bottom on the surface, if the grip has not moved); the gripper checks it still
-holds the object, then opens; the hand withdraws straight back along the approach
-axis; the head looks at the place point and perception checks, from the camera
-alone, that an object stands there with about the height it had when it was
-picked up. Nothing there, or something much lower or taller (a box on its side),
-is ``knocked_over``.
+bottom on the surface, if the grip has not moved), or ``release_height_m`` above
+that; the gripper checks it still holds the object (else ``slip``), then opens;
+the hand withdraws straight back along the approach axis (the base may join),
+and after a drop comes back down to where it carried the object; the head looks
+at the place point and perception checks, from the camera alone, that an object
+stands there with the extents it had when it was picked up. Nothing there, or
+an object with other extents (a box on its side swaps its height with a
+footprint side), is ``knocked_over``.
 
 The check looks only at the points within ``view_radius_m`` of the place point
 and at the surface itself (a thin layer at the height detection measured): the
@@ -58,9 +60,9 @@ __all__ = ("Place", "PlaceParams", "crop_to_place", "standing_problem")
 _HEAD_STILL_RADPS = 0.02
 #: Share of the checked points the supporting plane must hold. The crop keeps the
 #: surface layer in the whole view, so the surface holds most of what is left
-#: (measured: 75-95 %); the flat top of a box seen from close above holds about
-#: 10 %, enough to pass perception's 5 % and, being higher, to be taken for the
-#: surface.
+#: (measured at the check: 90-95 %, 10 trials on both tables); the placed object
+#: holds the other 5-10 %, so its flat top alone could pass perception's 5 % for a
+#: whole frame and, being higher, be taken for the surface.
 _MIN_SURFACE_FRACTION = 0.3
 #: Half-thickness of the surface layer the check keeps in view [m]: the plane's
 #: measured height is within a few millimetres of the one seen at detection, and

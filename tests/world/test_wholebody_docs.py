@@ -21,4 +21,4 @@ def test_wholebody_doc_example_runs() -> None:
         check=False,
     )
     assert result.returncode == 0, result.stderr
-    assert "succeeded" in result.stdout
+    assert result.stdout.count("succeeded") == 2, result.stdout
