@@ -9,7 +9,7 @@ Logged (entity roots of :mod:`executive.blueprint`):
   and ``world/hand/{planned,executed}`` as 3-D paths at the end (paper Fig. 6);
 * at each detection: ``camera/rgb``, ``camera/depth``, the object's point cloud
   ``world/object/points``, the estimated grasp point ``world/object/estimate``
-  and, for comparison, the true object position ``world/object/true`` (from the
+  and, for comparison, the true object pose ``world/object/true`` (a frame from the
   referee: logged for the analyst, never shown to the robot).
 """
 
@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 import py_trees
+import rerun as rr
 from py_trees.common import Access
 
 from executive.blueprint import CAMERA_DEPTH, CAMERA_RGB, PLOTS, WORLD
@@ -128,9 +129,17 @@ class WorldRecorder:
             colors=_PLANNED_RGB,
             radii_m=0.01,
         )
-        self._rec.points3d(
+        # The true pose (the referee's, for the analyst): a frame with axes at the
+        # object's origin, beside the robot's estimate.
+        T = self._referee.object_pose()
+        self._rec.stream.log(
             f"{WORLD}/object/true",
-            [np.asarray(self._referee.object_pose()[:3, 3])],
+            rr.Transform3D(translation=T[:3, 3], mat3x3=T[:3, :3]),
+            rr.TransformAxes3D(axis_length=0.08),
+        )
+        self._rec.points3d(
+            f"{WORLD}/object/true/origin",
+            [np.zeros(3)],
             colors=(255, 60, 60),
             radii_m=0.01,
         )
