@@ -37,6 +37,9 @@ __all__ = (
     "outcome_class",
 )
 
+#: Fingers opening faster than this per tick are letting go [m].
+_OPENING_M = 1e-3
+
 RefereeReason = Literal[
     "collision", "slip", "not_grasped", "knocked_over", "not_placed"
 ]
@@ -145,6 +148,9 @@ class TrialJudge:
         self._referee = referee
         self.params = params or JudgeParams()
         self._ever_held = False
+        self._in_fingers = False
+        self._last_width = 0.0
+        self._slipped = False
         self._travel = 0.0
         self._last_xy = np.zeros(2)
         self._start_object = np.zeros(3)
@@ -159,6 +165,9 @@ class TrialJudge:
         """Remember where the object and the base start."""
         del start
         self._ever_held = self._referee.object_held()
+        self._in_fingers = self._between_fingers()
+        self._last_width = self._hsr.gripper_width_m()
+        self._slipped = False
         pose = self._hsr.base_pose()
         self._last_xy = np.array([pose.x_m, pose.y_m])
         self._travel = 0.0
@@ -169,6 +178,14 @@ class TrialJudge:
     def on_tick(self, record: TickRecord) -> None:
         """Watch for the object being held and for detections; sum base travel."""
         self._ever_held = self._ever_held or self._referee.object_held()
+        # The object leaving the fingers while they are not opening is a slip; while
+        # they open, a release (the fingers' opening is the robot's, read as truth).
+        in_fingers = self._between_fingers()
+        width = self._hsr.gripper_width_m()
+        if self._in_fingers and not in_fingers and self._ever_held:
+            self._slipped = width <= self._last_width + _OPENING_M
+        self._in_fingers = in_fingers
+        self._last_width = width
         pose = self._hsr.base_pose()
         xy = np.array([pose.x_m, pose.y_m])
         self._travel += float(np.linalg.norm(xy - self._last_xy))
@@ -197,6 +214,10 @@ class TrialJudge:
         """Nothing: :meth:`verdict` runs after the runner returns."""
         del result
 
+    def _between_fingers(self) -> bool:
+        contacts = self._referee.object_contacts()
+        return contacts.left_finger and contacts.right_finger
+
     def verdict(self, success: str) -> Verdict:
         """Keep the robot still for the hold check, then judge.
 
@@ -222,6 +243,8 @@ class TrialJudge:
             contacts = referee.object_contacts()
             if held or contacts.left_finger or contacts.right_finger:
                 reason = "not_placed"
+            elif self._slipped:
+                reason = "slip"  # lost from the closed gripper, not let go
             elif not self._ever_held or moved < p.placed_min_move_m:
                 reason = "not_grasped" if not self._ever_held else "not_placed"
             elif not contacts.table or float(up[2]) < p.upright_cos:

@@ -81,6 +81,16 @@ def test_a_dropped_bottle_is_knocked_over_and_the_referee_agrees() -> None:
     assert outcome_class(failure["reason"], success="placed") == "knocked_over"
 
 
+def test_an_object_lost_while_carried_is_a_slip_for_both() -> None:
+    # The pringles can turns between the fingers on the way to the place and slides
+    # out of the closed gripper: the robot sees it before releasing, and the referee
+    # sees it leave fingers that were not opening.
+    record = _trial("dining_table", "pringles_can", 0)
+    failure = record["failure"]
+    assert failure["reason"] == "slip", failure
+    assert record["referee"]["reason"] == "slip", record["referee"]
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize(("scene", "obj", "seed"), SLOW_CASES)
 def test_more_objects_are_placed_on_both_tables(
