@@ -23,17 +23,16 @@ import numpy as np
 from numpy.typing import NDArray
 
 from common import SPEC_CONFIG
-from primitives import PrimitiveContext
-from primitives.errors import NoMatchingPrimitiveError, UnknownNameError
+from primitives.errors import UnknownNameError
 from skills.context import RobotHandles
 from skills.errors import SkillSetupError
 from skills.failure import FailureReason
 from skills.keys import GRASP_WIDTH, TARGET_POSE
+from skills.primitive_choice import choose_motion
 from skills.sequenced import SequencedSkill
 from skills.steps import CheckStep, GoalStep, Step, WaitStep
 from skills.target import Target
 from world.linear_motion import LinearMotion
-from world.motion import MotionSource
 from world.rotations import rotation_z
 from world.wholebody_goals import FollowMotionGoal
 
@@ -120,31 +119,14 @@ class Grasp(SequencedSkill[GraspParams]):
             except UnknownNameError as exc:
                 raise SkillSetupError(self.name, str(exc)) from exc
 
-    def _motion(self, target: Target) -> MotionSource | str:
-        library = self.robot.library
-        if self.params.primitive != "auto":
-            dmp = library.primitive(self.params.primitive)
-        else:
-            size = target.size_m
-            try:
-                dmp = library.select(
-                    "grasp",
-                    PrimitiveContext(
-                        surface_height_m=target.table_height_m,
-                        object_height_m=float(size[2]),
-                        object_size_m=float(np.max(size)),
-                    ),
-                ).dmp
-            except NoMatchingPrimitiveError as exc:
-                return str(exc)
-        return dmp.subset(("x", "y", "z")).stepper()
-
     def plan(self) -> Sequence[Step]:
         """Open, approach, insert, close, verify: built from the target now."""
         p = self.params
         target = self.read("target", Target)
         hsr = self.robot.hsr
-        motion = self._motion(target)
+        motion = choose_motion(
+            self.robot.library, "grasp", self.params.primitive, target
+        )
         if isinstance(motion, str):
             message = motion
             return (

@@ -31,19 +31,18 @@ import numpy as np
 from numpy.typing import NDArray
 
 from common import SPEC_CONFIG
-from primitives import PrimitiveContext
-from primitives.errors import NoMatchingPrimitiveError, UnknownNameError
+from primitives.errors import UnknownNameError
 from skills.context import RobotHandles
 from skills.errors import SkillSetupError
 from skills.failure import FailureReason
 from skills.grasp import grasp_orientation
 from skills.keys import PLACE_TARGET
+from skills.primitive_choice import choose_motion
 from skills.sequenced import SequencedSkill
 from skills.steps import CheckStep, GoalStep, Step, WaitStep
 from skills.target import Target
 from world import RGBDFrame
 from world.linear_motion import LinearMotion
-from world.motion import MotionSource
 from world.names import BASE_JOINTS, HEAD_JOINTS
 from world.perception import (
     NotDetected,
@@ -253,31 +252,15 @@ class Place(SequencedSkill[PlaceParams]):
             appearance=shared.appearance,
         )
 
-    def _motion(self, target: Target) -> MotionSource | str:
-        library = self.robot.library
-        if self.params.primitive != "auto":
-            dmp = library.primitive(self.params.primitive)
-        else:
-            try:
-                dmp = library.select(
-                    "place",
-                    PrimitiveContext(
-                        surface_height_m=target.table_height_m,
-                        object_height_m=float(target.size_m[2]),
-                        object_size_m=float(np.max(target.size_m)),
-                    ),
-                ).dmp
-            except NoMatchingPrimitiveError as exc:
-                return str(exc)
-        return dmp.subset(("x", "y", "z")).stepper()
-
     def plan(self) -> Sequence[Step]:
         """Approach, lower, check the grip, release, withdraw, look, verify."""
         p = self.params
         robot = self.robot
         hsr = robot.hsr
         target = self.read("target", Target)
-        motion = self._motion(target)
+        motion = choose_motion(
+            self.robot.library, "place", self.params.primitive, target
+        )
         if isinstance(motion, str):
             message = motion
             return (

@@ -1,0 +1,57 @@
+"""Which primitive a skill runs, from the library by context (many-to-many).
+
+``grasp`` and ``place`` both ask the library for the primitive of their skill in
+the context of their target (surface height, object size), unless the tree names
+one; the server then follows its position part.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from primitives import PrimitiveContext, PrimitiveLibrary
+from primitives.errors import NoMatchingPrimitiveError
+from skills.target import Target
+from world.motion import MotionSource
+
+__all__ = ("choose_motion",)
+
+#: The dimensions the whole-body server follows.
+_POSITION = ("x", "y", "z")
+
+
+def choose_motion(
+    library: PrimitiveLibrary, skill: str, primitive: str, target: Target
+) -> MotionSource | str:
+    """The position stepper of the primitive for ``skill`` at ``target``.
+
+    Args:
+        library: the primitive library.
+        skill: the skill asking (``grasp``, ``place``).
+        primitive: a primitive name, or ``auto`` to choose by context.
+        target: what the skill acts on (its surface and size are the context).
+
+    Returns:
+        A fresh stepper over x, y, z, or the library's message when no rule of the
+        skill matches the context (the skill fails with ``no_primitive``).
+
+    Raises:
+        primitives.errors.UnknownNameError: ``primitive`` names no primitive (a setup
+            error: skills check it in ``on_robot_setup``).
+    """
+    if primitive != "auto":
+        dmp = library.primitive(primitive)
+    else:
+        size = target.size_m
+        try:
+            dmp = library.select(
+                skill,
+                PrimitiveContext(
+                    surface_height_m=target.table_height_m,
+                    object_height_m=float(size[2]),
+                    object_size_m=float(np.max(size)),
+                ),
+            ).dmp
+        except NoMatchingPrimitiveError as exc:
+            return str(exc)
+    return dmp.subset(_POSITION).stepper()
