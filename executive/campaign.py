@@ -419,19 +419,30 @@ def _run_pool(
     workers: int,
     record: Callable[[dict[str, Any]], None],
 ) -> None:
-    """Local process pool; a dead worker breaks the pool, which is rebuilt."""
+    """Local process pool; a dead worker breaks the pool, which is rebuilt.
+
+    When a worker dies every trial still in the pool fails with it, so none can be
+    blamed yet: those trials are run again one at a time, each alone in the pool,
+    where a death can only be the running trial's. A trial that kills its worker
+    :data:`_MAX_CRASHES` times alone is recorded as an error.
+    """
     # spawn, not fork: MuJoCo's GL contexts and threads do not survive a fork.
     context = multiprocessing.get_context("spawn")
+    suspects: list[TrialSpec] = []
+    with cf.ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
+        futures = {pool.submit(_safe_run, trial_fn, t): t for t in pending}
+        for future in cf.as_completed(futures):
+            try:
+                record(future.result())
+            except cf.process.BrokenProcessPool:
+                suspects.append(futures[future])
     crashes: dict[str, int] = {}
-    queue = list(pending)
-    while queue:
-        with cf.ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
-            futures = {pool.submit(_safe_run, trial_fn, t): t for t in queue}
-            queue = []
-            for future in cf.as_completed(futures):
-                trial = futures[future]
+    while suspects:
+        trial = suspects[0]
+        with cf.ProcessPoolExecutor(max_workers=1, mp_context=context) as pool:
+            while suspects and suspects[0] is trial:
                 try:
-                    record(future.result())
+                    result = pool.submit(_safe_run, trial_fn, trial).result()
                 except cf.process.BrokenProcessPool:
                     crashes[trial.trial_id] = crashes.get(trial.trial_id, 0) + 1
                     if crashes[trial.trial_id] >= _MAX_CRASHES:
@@ -439,11 +450,15 @@ def _run_pool(
                             _crash_record(
                                 trial,
                                 f"the worker process died {_MAX_CRASHES} times "
-                                "while running this trial",
+                                "while running this trial alone",
                             )
                         )
-                    else:
-                        queue.append(trial)
+                        suspects.pop(0)
+                    break  # the pool is broken: start a new one
+                record(result)
+                suspects.pop(0)
+                if suspects:
+                    trial = suspects[0]
 
 
 def _run_ray(
