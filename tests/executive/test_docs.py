@@ -3,106 +3,14 @@
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
 from pathlib import Path
-from types import MappingProxyType
-from typing import Literal
 
-from py_trees.common import Status
-
-from common import SPEC_CONFIG
-from executive import SkillRegistry, build_tree, load_tree
+from executive import build_tree, default_registry, load_tree
 from executive.tree_spec import DecoratorKind, iter_nodes
 from executive.trees import NODE_KINDS
-from skills import Condition, Skill
 
 DOC = Path(__file__).resolve().parents[2] / "docs" / "trees.md"
-
-
-# Stand-ins with the params the examples use (the real skills come with world/).
-@dataclass(frozen=True, slots=True, kw_only=True)
-class DetectParams:
-    __pydantic_config__ = SPEC_CONFIG
-    object: str
-
-
-@dataclass(frozen=True, slots=True, kw_only=True)
-class AlignParams:
-    __pydantic_config__ = SPEC_CONFIG
-    standoff_m: float = 0.55
-
-
-@dataclass(frozen=True, slots=True, kw_only=True)
-class PregraspParams:
-    __pydantic_config__ = SPEC_CONFIG
-    surface: Literal["auto", "dining_table", "coffee_table"] = "auto"
-
-
-@dataclass(frozen=True, slots=True, kw_only=True)
-class PlaceParams:
-    __pydantic_config__ = SPEC_CONFIG
-    surface: str
-    primitive: str = "auto"
-
-
-class Detect(Skill[DetectParams]):
-    Params = DetectParams
-    OUTPUTS = MappingProxyType({"pose": "target_pose"})
-
-    def update(self) -> Status:
-        return Status.SUCCESS
-
-
-class Align(Skill[AlignParams]):
-    Params = AlignParams
-    INPUTS = MappingProxyType({"target": "target_pose"})
-
-    def update(self) -> Status:
-        return Status.SUCCESS
-
-
-class Pregrasp(Skill[PregraspParams]):
-    Params = PregraspParams
-
-    def update(self) -> Status:
-        return Status.SUCCESS
-
-
-class Grasp(Skill):
-    INPUTS = MappingProxyType({"target": "target_pose"})
-
-    def update(self) -> Status:
-        return Status.SUCCESS
-
-
-class Place(Skill[PlaceParams]):
-    Params = PlaceParams
-
-    def update(self) -> Status:
-        return Status.SUCCESS
-
-
-class Retreat(Skill):
-    def update(self) -> Status:
-        return Status.SUCCESS
-
-
-class ObjectHeld(Condition):
-    def holds(self) -> bool:
-        return True
-
-
-DOCS = SkillRegistry(
-    {
-        "detect": Detect,
-        "align": Align,
-        "pregrasp": Pregrasp,
-        "grasp": Grasp,
-        "place": Place,
-        "retreat": Retreat,
-        "object_held": ObjectHeld,
-    }
-)
+TASKS = Path(__file__).resolve().parents[2] / "configs" / "tasks"
 
 
 def _examples() -> dict[str, str]:
@@ -111,21 +19,23 @@ def _examples() -> dict[str, str]:
     return dict(found)
 
 
-def test_example_trees_load_and_build(tmp_path: Path) -> None:
+def test_example_trees_are_the_shipped_ones_and_load() -> None:
     examples = _examples()
     assert set(examples) == {"grasp.yaml", "pick_and_place.yaml"}
+    registry = default_registry()
     for name, body in examples.items():
-        (tmp_path / name).write_text(body)
-    spec = load_tree(
-        tmp_path / "pick_and_place.yaml",
-        registry=DOCS,
-        args={"object": "noodles", "surface": "dining_table"},
-    )
-    paths = [p for p, _ in iter_nodes(spec.root)]
-    assert "pick_and_place/pick/find/until_success/detect" in paths
-    assert "pick_and_place/put_down/place_fallback" in paths
-    root = build_tree(spec, DOCS)
-    assert root.name == "pick_and_place"
+        shipped = TASKS / name
+        assert body == shipped.read_text(encoding="utf-8"), f"{name} differs"
+        spec = load_tree(shipped, registry=registry)
+        root = build_tree(spec, registry)
+        assert root.name == spec.root.name
+    paths = [
+        p
+        for p, _ in iter_nodes(
+            load_tree(TASKS / "pick_and_place.yaml", registry=registry).root
+        )
+    ]
+    assert "pick_and_place/pick/find/retry/detect" in paths
 
 
 def test_node_kind_table_lists_every_kind() -> None:
