@@ -28,7 +28,7 @@ from skills.context import RobotHandles
 from skills.errors import SkillSetupError
 from skills.failure import FailureReason
 from skills.keys import GRASP_WIDTH, TARGET_POSE
-from skills.primitive_choice import choose_motion
+from skills.primitive_choice import choose_motion, no_primitive_plan
 from skills.sequenced import SequencedSkill
 from skills.steps import CheckStep, GoalStep, Step, WaitStep
 from skills.target import Target
@@ -128,12 +128,7 @@ class Grasp(SequencedSkill[GraspParams]):
             self.robot.library, "grasp", self.params.primitive, target
         )
         if isinstance(motion, str):
-            message = motion
-            return (
-                CheckStep(
-                    "choose primitive", lambda: message, FailureReason.NO_PRIMITIVE
-                ),
-            )
+            return no_primitive_plan(motion)
         grasp_point = np.array(target.position_world)
         grasp_point[2] = max(
             grasp_point[2], target.table_height_m + p.min_height_above_table_m

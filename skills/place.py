@@ -37,7 +37,7 @@ from skills.errors import SkillSetupError
 from skills.failure import FailureReason
 from skills.grasp import grasp_orientation
 from skills.keys import PLACE_TARGET
-from skills.primitive_choice import choose_motion
+from skills.primitive_choice import choose_motion, no_primitive_plan
 from skills.sequenced import SequencedSkill
 from skills.steps import CheckStep, GoalStep, Step, WaitStep
 from skills.target import Target
@@ -262,12 +262,7 @@ class Place(SequencedSkill[PlaceParams]):
             self.robot.library, "place", self.params.primitive, target
         )
         if isinstance(motion, str):
-            message = motion
-            return (
-                CheckStep(
-                    "choose primitive", lambda: message, FailureReason.NO_PRIMITIVE
-                ),
-            )
+            return no_primitive_plan(motion)
         place_point = np.array(target.position_world)
         release_point = place_point + np.array([0.0, 0.0, p.release_height_m])
         above = release_point + np.array([0.0, 0.0, p.above_m])

@@ -11,10 +11,12 @@ import numpy as np
 
 from primitives import PrimitiveContext, PrimitiveLibrary
 from primitives.errors import NoMatchingPrimitiveError
+from skills.failure import FailureReason
+from skills.steps import CheckStep, Step
 from skills.target import Target
 from world.motion import MotionSource
 
-__all__ = ("choose_motion",)
+__all__ = ("choose_motion", "no_primitive_plan")
 
 #: The dimensions the whole-body server follows.
 _POSITION = ("x", "y", "z")
@@ -55,3 +57,15 @@ def choose_motion(
         except NoMatchingPrimitiveError as exc:
             return str(exc)
     return dmp.subset(_POSITION).stepper()
+
+
+def no_primitive_plan(message: str) -> tuple[Step, ...]:
+    """A plan of one phase that fails with ``no_primitive`` and ``message``.
+
+    Args:
+        message: the library's explanation (from :func:`choose_motion`).
+
+    Returns:
+        The phases to return from ``plan()``.
+    """
+    return (CheckStep("choose primitive", lambda: message, FailureReason.NO_PRIMITIVE),)

@@ -23,9 +23,8 @@ from world.demonstrator_spec import DemoSpec
 from world.errors import WorldConfigError
 from world.object_spec import load_object_spec
 from world.robot_spec import load_robot_spec
-from world.scene import Scene, compose_spec, table_pose
+from world.scene import Scene, compile_scene, compose_spec
 from world.scene_spec import load_scene_spec
-from world.shapes import expand_shape, lowest_point_m
 from world.sim import Sim
 
 __all__ = ("DEMONSTRATOR_BODY", "Demonstrator", "add_demonstrator", "build_demo_scene")
@@ -117,24 +116,13 @@ def build_demo_scene(spec: DemoSpec, board: MarkerBoard) -> Scene:
     robot = load_robot_spec(spec.robot)
     mj_spec, sensors = compose_spec(scene, obj, robot)
     add_demonstrator(mj_spec, board)
-    try:
-        model = mj_spec.compile()
-    except ValueError as exc:
-        raise WorldConfigError(
-            f"MuJoCo rejected the demonstration scene of {spec.name!r}: {exc}"
-        ) from exc
-    return Scene(
-        model=model,
+    return compile_scene(
+        mj_spec,
+        sensors,
         scene=scene,
         obj=obj,
         robot=robot,
-        object_body=obj.name,
-        table_body="table",
-        overview_camera="overview",
-        table_top_z_m=scene.table.top_height_m,
-        T_world_table=table_pose(scene),
-        object_bottom_m=lowest_point_m(expand_shape(obj.shape)),
-        sensors=sensors,
+        what=f"the demonstration scene of {spec.name!r}",
     )
 
 

@@ -43,6 +43,7 @@ __all__ = (
     "Scene",
     "SensorNames",
     "build_scene",
+    "compile_scene",
     "compose_spec",
 )
 
@@ -156,11 +157,46 @@ def build_scene(scene: SceneSpec, obj: ObjectSpec, robot: RobotSpec) -> Scene:
             an obstacle name clash, a model MuJoCo rejects).
     """
     spec, sensors = compose_spec(scene, obj, robot)
+    return compile_scene(
+        spec,
+        sensors,
+        scene=scene,
+        obj=obj,
+        robot=robot,
+        what=f"scene {scene.name!r} with object {obj.name!r}",
+    )
+
+
+def compile_scene(
+    spec: mujoco.MjSpec,
+    sensors: SensorNames,
+    *,
+    scene: SceneSpec,
+    obj: ObjectSpec,
+    robot: RobotSpec,
+    what: str,
+) -> Scene:
+    """Compile a composed spec (possibly extended with more bodies) into a Scene.
+
+    Args:
+        spec: from :func:`compose_spec`, with any additions.
+        sensors: the sensor names :func:`compose_spec` returned.
+        scene: the room and table.
+        obj: the object.
+        robot: the robot's driver parameters.
+        what: names the model in the error message.
+
+    Returns:
+        The compiled scene.
+
+    Raises:
+        WorldConfigError: MuJoCo rejects the model.
+    """
     try:
         model = spec.compile()
     except ValueError as exc:
         raise WorldConfigError(
-            f"MuJoCo rejected scene {scene.name!r} with object {obj.name!r}: {exc}",
+            f"MuJoCo rejected {what}: {exc}",
             fix="Check the sizes and names in the scene and object files",
         ) from exc
     return Scene(
