@@ -29,15 +29,14 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
-from common.errors import ConfigError
 from common.paths import configs_dir
-from common.yaml_spec import SPEC_CONFIG, line_of, load_yaml, parse_spec
+from common.yaml_spec import SPEC_CONFIG, line_of
+from primitives._versioned_file import load_versioned
 from primitives.dmp import DMP
 from primitives.errors import (
     LibraryError,
     NoMatchingPrimitiveError,
     UnknownNameError,
-    UnsupportedSchemaError,
 )
 
 __all__ = (
@@ -232,36 +231,15 @@ class PrimitiveLibrary:
             PrimitiveFileError: a primitive file is invalid.
         """
         path = Path(path) if path is not None else default_library_path()
-        try:
-            data = load_yaml(path, what="primitive library")
-        except ConfigError as exc:
-            raise LibraryError(
-                exc.problem, source=exc.source, line=exc.line, fix=exc.fix
-            ) from exc
-        if not isinstance(data, Mapping):
-            raise LibraryError(
-                "a primitive library must be a mapping with primitives: and skills:",
-                source=path,
-                line=1,
-            )
-        version = data.get("schema_version")
-        if version != LIBRARY_SCHEMA_VERSION or isinstance(version, bool):
-            raise UnsupportedSchemaError(
-                version,
-                (LIBRARY_SCHEMA_VERSION,),
-                source=path,
-                line=line_of(data, ("schema_version",)) or 1,
-            )
-        try:
-            spec = parse_spec(_LibrarySpec, data, source=path, what="primitive library")
-        except ConfigError as exc:
-            raise LibraryError(
-                exc.problem,
-                source=exc.source,
-                line=exc.line,
-                choices=exc.choices,
-                fix=exc.fix,
-            ) from exc
+        spec, data = load_versioned(
+            path,
+            _LibrarySpec,
+            what="primitive library",
+            schema_version=LIBRARY_SCHEMA_VERSION,
+            error=LibraryError,
+            not_a_mapping="a primitive library must be a mapping with primitives: and "
+            "skills:",
+        )
 
         primitives: dict[str, DMP] = {}
         for name, entry in spec.primitives.items():

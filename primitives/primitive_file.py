@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import io
 import math
-from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -33,14 +32,13 @@ import numpy as np
 from ruamel.yaml import YAML
 from ruamel.yaml.comments import CommentedMap, CommentedSeq
 
-from common.errors import ConfigError
-from common.yaml_spec import SPEC_CONFIG, line_of, load_yaml, parse_spec
+from common.yaml_spec import SPEC_CONFIG, line_of
+from primitives._versioned_file import load_versioned
 from primitives.basis import BasisFunctions
 from primitives.dmp import DMP
 from primitives.errors import (
     InvalidArgumentError,
     PrimitiveFileError,
-    UnsupportedSchemaError,
 )
 from primitives.formulation import Formulation
 from primitives.learning import LearningOptions
@@ -105,37 +103,15 @@ def load_primitive(path: str | Path) -> DMP:
         UnsupportedSchemaError: ``schema_version`` is not 1.
     """
     path = Path(path)
-    try:
-        data = load_yaml(path, what="primitive file")
-    except ConfigError as exc:
-        raise PrimitiveFileError(
-            exc.problem, source=exc.source, line=exc.line, fix=exc.fix
-        ) from exc
-    if not isinstance(data, Mapping):
-        raise PrimitiveFileError(
-            "a primitive file must be a mapping of keys",
-            source=path,
-            line=1,
-            fix="Start from a file written by `lucy primitive learn`",
-        )
-    version = data.get("schema_version")
-    if version != SCHEMA_VERSION or isinstance(version, bool):
-        raise UnsupportedSchemaError(
-            version,
-            (SCHEMA_VERSION,),
-            source=path,
-            line=line_of(data, ("schema_version",)) or 1,
-        )
-    try:
-        spec = parse_spec(_PrimitiveSpec, data, source=path, what="primitive file")
-    except ConfigError as exc:
-        raise PrimitiveFileError(
-            exc.problem,
-            source=exc.source,
-            line=exc.line,
-            choices=exc.choices,
-            fix=exc.fix,
-        ) from exc
+    spec, data = load_versioned(
+        path,
+        _PrimitiveSpec,
+        what="primitive file",
+        schema_version=SCHEMA_VERSION,
+        error=PrimitiveFileError,
+        not_a_mapping="a primitive file must be a mapping of keys",
+        fix="Start from a file written by `lucy primitive learn`",
+    )
     _check(spec, data, path)
     try:
         return DMP(
