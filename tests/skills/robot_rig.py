@@ -35,6 +35,7 @@ from executive.trees import load_tree
 from skills.context import RobotHandles, SkillContext
 from skills.failure import Failure
 from skills.keys import TARGET_POSE
+from skills.sequenced import SequencedSkill
 from skills.skill import Skill
 from skills.target import Target
 from world import ARM_JOINTS, BASE_JOINTS, ObjectPlacement
@@ -161,6 +162,21 @@ class SkillDriver:
             f"{skill!r} still running after {max_s} s: {skill.feedback_message}"
         )
         return status
+
+    def phases(self, skill: SequencedSkill[object], *, max_s: float) -> list[str]:
+        """Tick a set-up sequenced skill to its end; the phases it went through.
+
+        Fails the test if the skill still runs after ``max_s`` of sim time.
+        """
+        seen: list[str] = []
+        end_s = self.sim.time_s + max_s
+        while self.sim.time_s < end_s:
+            status = self.tick(skill)
+            if skill.phase and (not seen or seen[-1] != skill.phase):
+                seen.append(skill.phase)
+            if status != Status.RUNNING:
+                return seen
+        raise AssertionError(f"{skill!r} still running after {max_s} s: {seen}")
 
     def advance(self, duration_s: float) -> None:
         """Let sim time pass without ticking [s]."""

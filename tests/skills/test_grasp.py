@@ -65,18 +65,6 @@ def _nothing_there() -> Target:
     )
 
 
-def _phases(driver: SkillDriver, grasp: Grasp, max_s: float = 30.0) -> list[str]:
-    seen: list[str] = []
-    end = driver.sim.time_s + max_s
-    while driver.sim.time_s < end:
-        status = driver.tick(grasp)
-        if grasp.phase and (not seen or seen[-1] != grasp.phase):
-            seen.append(grasp.phase)
-        if status != Status.RUNNING:
-            return seen
-    raise AssertionError(f"grasp still running after {max_s} s: {seen}")
-
-
 def test_lifecycle(rig: Rig) -> None:
     driver = SkillDriver(rig, seed=0, placement=EMPTY_TABLE)
     set_target(_nothing_there())
@@ -98,7 +86,7 @@ def test_picks_up_the_box(rig: Rig) -> None:
     _ready_to_grasp(driver)
     grasp = Grasp()
     driver.setup(grasp)
-    assert _phases(driver, grasp) == PHASES
+    assert driver.phases(grasp, max_s=30.0) == PHASES
     assert grasp.status == Status.SUCCESS, grasp.feedback_message
     assert grasp.failure is None
     width = py_trees.blackboard.Blackboard.get("/" + GRASP_WIDTH)
@@ -115,7 +103,7 @@ def test_closing_on_nothing_is_a_missed_grasp(rig: Rig) -> None:
     assert driver.run_skill(Pregrasp()) == Status.SUCCESS
     grasp = Grasp()
     driver.setup(grasp)
-    assert _phases(driver, grasp) == PHASES
+    assert driver.phases(grasp, max_s=30.0) == PHASES
     assert grasp.status == Status.FAILURE
     failure = assert_fresh_failure(grasp, driver.sim.time_s)
     assert failure.reason is FailureReason.MISSED_GRASP
@@ -140,7 +128,7 @@ def test_a_target_out_of_reach_is_unreachable_before_moving(
     arm = rig.robot.hsr.joint_positions()
     grasp = Grasp(params=GraspParams(use_base=use_base))
     driver.setup(grasp)
-    assert _phases(driver, grasp) == ["open", "approach"]
+    assert driver.phases(grasp, max_s=30.0) == ["open", "approach"]
     failure = assert_fresh_failure(grasp, driver.sim.time_s)
     assert failure.reason is FailureReason.UNREACHABLE
     assert failure.message.startswith("approach: ")

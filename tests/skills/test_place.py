@@ -100,18 +100,6 @@ def _carry(driver: SkillDriver) -> Target:
     return target
 
 
-def _phases(driver: SkillDriver, place: Place, max_s: float = 40.0) -> list[str]:
-    seen: list[str] = []
-    end = driver.sim.time_s + max_s
-    while driver.sim.time_s < end:
-        status = driver.tick(place)
-        if place.phase and (not seen or seen[-1] != place.phase):
-            seen.append(place.phase)
-        if status != Status.RUNNING:
-            return seen
-    raise AssertionError(f"place still running after {max_s} s: {seen}")
-
-
 def _tilt_deg(rig: Rig) -> float:
     """Ground truth, for judging the test only: the object's tilt [deg]."""
     up = rig.referee.object_pose()[:3, 2]
@@ -133,7 +121,7 @@ def test_sets_the_box_down_standing_where_it_was_meant(rig: Rig) -> None:
     place = Place()
     tracker = LifecycleTracker(place)
     driver.setup(place)
-    assert _phases(driver, place) == PHASES
+    assert driver.phases(place, max_s=40.0) == PHASES
     assert place.status == Status.SUCCESS, place.feedback_message
     assert place.failure is None
     tracker.assert_valid()
@@ -158,7 +146,7 @@ def test_a_dropped_bottle_is_seen_knocked_over() -> None:
     place = Place(params=PlaceParams(release_height_m=DROP_M))
     tracker = LifecycleTracker(place)
     driver.setup(place)
-    assert _phases(driver, place) == DROP_PHASES
+    assert driver.phases(place, max_s=40.0) == DROP_PHASES
     assert place.status == Status.FAILURE
     failure = assert_fresh_failure(place, driver.sim.time_s)
     assert failure.reason is FailureReason.KNOCKED_OVER
@@ -179,7 +167,7 @@ def test_an_empty_hand_is_a_slip_before_it_opens(rig: Rig) -> None:
     width = rig.robot.hsr.gripper_width_m()
     place = Place()
     driver.setup(place)
-    assert _phases(driver, place) == PHASES[:3]
+    assert driver.phases(place, max_s=40.0) == PHASES[:3]
     failure = assert_fresh_failure(place, driver.sim.time_s)
     assert failure.reason is FailureReason.SLIP
     assert failure.message.startswith("still held: ")

@@ -314,13 +314,8 @@ def _phases_seen(
     driver: SkillDriver, skill: OpenReachCheck
 ) -> tuple[Status, list[str]]:
     driver.setup(skill)
-    phases: list[str] = []
-    while True:
-        status = driver.tick(skill)
-        if skill.phase and (not phases or phases[-1] != skill.phase):
-            phases.append(skill.phase)
-        if status != R:
-            return status, phases
+    phases = driver.phases(skill, max_s=30.0)
+    return driver.statuses[-1], phases
 
 
 def test_phases_on_the_real_robot(rig: Rig) -> None:
