@@ -15,14 +15,14 @@ export PYOPENGL_PLATFORM ?= $(MUJOCO_GL)
 
 venv: $(STAMP)
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml constraints.txt
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e ".[dev,ray]"
+	$(BIN)/python -m pip install --quiet -c constraints.txt -e ".[dev,ray]"
 	touch $(STAMP)
 
 $(BENCH_STAMP): $(STAMP)
-	$(BIN)/python -m pip install --quiet -e ".[dev,ray,bench]"
+	$(BIN)/python -m pip install --quiet -c constraints.txt -e ".[dev,ray,bench]"
 	touch $(BENCH_STAMP)
 
 DEMO_OUT := out/demo
