@@ -25,8 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from world import HSR, HSRKinematics, Referee, Sim, available_objects, load_scene_spec
-from world.object_spec import ObjectSpec
+from world import HSR, HSRKinematics, Sim, available_objects, load_scene_spec
 from world.perception import (
     NotDetected,
     Perception,
@@ -34,7 +33,9 @@ from world.perception import (
     look_at,
     table_view_target,
 )
-from world.shapes import Primitive, expand_shape
+from world.referee import Referee
+from world.scene.objects import ObjectSpec
+from world.scene.shapes import Primitive, expand_shape
 
 SCENES = ("dining_table", "coffee_table")
 SEEDS = range(20)

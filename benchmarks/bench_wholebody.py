@@ -1,6 +1,6 @@
 """The whole-body server's control tick against mink on the same model.
 
-Lucy's tick (``world.wholebody``): Pinocchio kinematics of the grasp point
+Lucy's tick (``world.wholebody.server``): Pinocchio kinematics of the grasp point
 (configuration, pose, 6x5 arm Jacobian), the SVD for sigma_min, the WDLS solve
 and the m_cap split with joint limits. Beside it, in the same process, mink
 (PyPI ``mink``, a QP-based differential IK on MuJoCo) solves the same step: a
@@ -23,14 +23,19 @@ import mujoco
 import numpy as np
 
 from world import HSR, Sim
-from world.ik import DampingParams, capability, limit_joint_velocities, split_velocity
-from world.ik import wdls as wdls_solve
-from world.kinematics import HSRKinematics
-from world.linear_motion import LinearMotion
-from world.names import ARM_JOINTS, GRASP_SITE, HSRB_MJCF
+from world.robot.kinematics import HSRKinematics
+from world.robot.names import ARM_JOINTS, GRASP_SITE, HSRB_MJCF
 from world.rotations import rotation_error
-from world.wholebody import WholeBodyServer
-from world.wholebody_goals import ArmConfigurationGoal, FollowMotionGoal, GoalState
+from world.wholebody.goals import ArmConfigurationGoal, FollowMotionGoal, GoalState
+from world.wholebody.ik import (
+    DampingParams,
+    capability,
+    limit_joint_velocities,
+    split_velocity,
+)
+from world.wholebody.ik import wdls as wdls_solve
+from world.wholebody.linear_motion import LinearMotion
+from world.wholebody.server import WholeBodyServer
 
 N_CONFIGS = 200
 REPEATS = 5

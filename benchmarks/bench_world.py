@@ -23,9 +23,10 @@ import time
 from collections.abc import Callable
 from typing import Any
 
-from world import HSR, Referee, Sim, load_scene_spec
-from world.placement import ObjectPlacement
+from world import HSR, Sim, load_scene_spec
+from world.referee import Referee
 from world.render import RenderPool
+from world.scene.placement import ObjectPlacement
 
 REPEATS = 5
 PHASE_STEPS = 400  # 2 s of simulated time at 5 ms

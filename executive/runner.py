@@ -22,7 +22,7 @@ from pydantic import Field
 
 from common.yaml_spec import SPEC_CONFIG
 from executive.errors import LockstepError, RunnerError, TickPeriodError
-from executive.failures import find_failure, fresh_failures
+from executive.trees.failures import find_failure, fresh_failures
 from skills.context import SkillContext
 from skills.failure import Failure, FailureReason, node_path
 
@@ -257,7 +257,7 @@ class Runner:
     leaks from an earlier run in this process) and writes ``blackboard`` seeds.
 
     Args:
-        root: the built tree (:func:`executive.builder.build_tree`).
+        root: the built tree (:func:`executive.trees.builder.build_tree`).
         sim: the simulation.
         context: the run's context; its clock must read ``sim``'s time
             (use :class:`SimClock`).

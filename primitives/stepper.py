@@ -1,6 +1,7 @@
 r"""DMPStepper: a DMP advanced one control step at a time, for a controller.
 
-It satisfies ``world.motion.MotionSource`` structurally (``primitives`` does not
+It satisfies ``world.wholebody.motion.MotionSource`` structurally (``primitives`` does
+not
 import ``world``): ``begin``, ``set_goal``, ``step``, ``n_dims``, ``phase``,
 ``finished``.
 

@@ -25,7 +25,7 @@ from skills.steps import GoalStep, Step
 from skills.surface import SurfaceChoice, surface_class
 from skills.target import Target
 from world.rotations import rotation_z
-from world.wholebody_goals import BasePoseGoal
+from world.wholebody.goals import BasePoseGoal
 
 __all__ = ("Align", "AlignParams")
 

@@ -16,7 +16,7 @@ from primitives import PrimitiveLibrary
 from skills.errors import SkillSetupError
 from world import HSR, HSRKinematics
 from world.perception import Perception
-from world.wholebody import WholeBodyServer
+from world.wholebody.server import WholeBodyServer
 
 __all__ = ("Clock", "RobotHandles", "SkillContext")
 

@@ -21,9 +21,9 @@ from skills.failure import FailureReason
 from skills.keys import TARGET_POSE
 from skills.skill import Skill
 from skills.target import Target
-from world.names import HEAD_JOINTS
 from world.perception import CentroidCorrection, Detection
 from world.perception.edge import near_edge_distance_m
+from world.robot.names import HEAD_JOINTS
 
 __all__ = ("Detect", "DetectParams")
 

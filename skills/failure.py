@@ -2,7 +2,7 @@
 
 A skill that cannot do its job returns ``FAILURE`` and records a :class:`Failure`
 (reason, node path, sim time, message). The executive walks the tree after each tick
-and surfaces the failure that caused the run to fail (``executive/failures.py``).
+and surfaces the failure that caused the run to fail (``executive/trees/failures.py``).
 The reasons are the taxonomy of ``docs/failures.md``: each is detected from what the
 robot senses (gripper opening, finger contacts, wrist force, the planned-versus-
 executed deviation), never from ground truth.
@@ -103,7 +103,7 @@ class Failure:
 class FailureSource(Protocol):
     """A node that records a typed :class:`Failure` when it returns FAILURE.
 
-    :class:`skills.skill.Skill` and ``executive.decorators.SimTimeout`` are
+    :class:`skills.skill.Skill` and ``executive.trees.decorators.SimTimeout`` are
     failure sources; the executive reads :attr:`failure` after each tick.
     """
 

@@ -32,9 +32,9 @@ from skills.primitive_choice import choose_motion, no_primitive_plan
 from skills.sequenced import SequencedSkill
 from skills.steps import CheckStep, GoalStep, Step, WaitStep
 from skills.target import Target
-from world.linear_motion import LinearMotion
 from world.rotations import rotation_z
-from world.wholebody_goals import FollowMotionGoal
+from world.wholebody.goals import FollowMotionGoal
+from world.wholebody.linear_motion import LinearMotion
 
 __all__ = ("SIDEWAYS_GRASP_IN_BASE", "Grasp", "GraspParams", "grasp_orientation")
 

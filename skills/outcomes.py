@@ -5,7 +5,7 @@ from __future__ import annotations
 from types import MappingProxyType
 
 from skills.failure import FailureReason
-from world.wholebody_goals import MotionOutcome
+from world.wholebody.goals import MotionOutcome
 
 __all__ = ("failure_reason",)
 

@@ -42,8 +42,6 @@ from skills.sequenced import SequencedSkill
 from skills.steps import CheckStep, GoalStep, Step, WaitStep
 from skills.target import Target
 from world import RGBDFrame
-from world.linear_motion import LinearMotion
-from world.names import BASE_JOINTS, HEAD_JOINTS
 from world.perception import (
     NotDetected,
     Perception,
@@ -51,7 +49,9 @@ from world.perception import (
     head_angles_to_look_at,
     point_cloud,
 )
-from world.wholebody_goals import FollowMotionGoal
+from world.robot.names import BASE_JOINTS, HEAD_JOINTS
+from world.wholebody.goals import FollowMotionGoal
+from world.wholebody.linear_motion import LinearMotion
 
 __all__ = ("Place", "PlaceParams", "crop_to_place", "standing_problem")
 

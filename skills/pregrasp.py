@@ -21,7 +21,7 @@ from skills.steps import GoalStep, Step
 from skills.surface import SurfaceChoice, surface_class
 from skills.target import Target
 from world.errors import UnknownNameError
-from world.wholebody_goals import ArmConfigurationGoal
+from world.wholebody.goals import ArmConfigurationGoal
 
 __all__ = ("Pregrasp", "PregraspParams")
 

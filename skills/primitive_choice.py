@@ -14,7 +14,7 @@ from primitives.errors import NoMatchingPrimitiveError
 from skills.failure import FailureReason
 from skills.steps import CheckStep, Step
 from skills.target import Target
-from world.motion import MotionSource
+from world.wholebody.motion import MotionSource
 
 __all__ = ("choose_motion", "no_primitive_plan")
 

@@ -20,9 +20,9 @@ from skills.errors import SkillSetupError
 from skills.sequenced import SequencedSkill
 from skills.steps import GoalStep, Step
 from world.errors import UnknownNameError
-from world.linear_motion import LinearMotion
 from world.rotations import rotation_z
-from world.wholebody_goals import ArmConfigurationGoal, BasePoseGoal, FollowMotionGoal
+from world.wholebody.goals import ArmConfigurationGoal, BasePoseGoal, FollowMotionGoal
+from world.wholebody.linear_motion import LinearMotion
 
 __all__ = ("Retreat", "RetreatParams")
 

@@ -249,7 +249,7 @@ class Skill(py_trees.behaviour.Behaviour, Generic[P]):
         """The failure recorded by the latest :meth:`fail`, or ``None``.
 
         It is not cleared when the node restarts; the executive accepts it only
-        when its ``sim_time_s`` is the tick's time (``executive/failures.py``).
+        when its ``sim_time_s`` is the tick's time (``executive/trees/failures.py``).
         """
         return self._failure
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from skills.context import RobotHandles
 from skills.failure import FailureReason
 from skills.outcomes import failure_reason
-from world.wholebody_goals import Goal, GoalState
+from world.wholebody.goals import Goal, GoalState
 
 __all__ = ("CheckStep", "GoalStep", "Step", "StepStatus", "WaitStep")
 

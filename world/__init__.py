@@ -5,7 +5,8 @@ Rendering defaults to the headless EGL backend (``MUJOCO_GL=egl``); set
 
 Typical use::
 
-    from world import HSR, Referee, Sim
+    from world import HSR, Sim
+    from world.referee import Referee
 
     sim = Sim.load("dining_table", "mug")  # build once
     hsr = HSR(sim)  # robot-side interface (registers its drivers)
@@ -29,10 +30,9 @@ from world.errors import (
     WorldConfigError,
     WorldError,
 )
-from world.hsr import HSR
-from world.kinematics import HSRKinematics
-from world.motion import MotionSource
-from world.names import (
+from world.robot.hsr import HSR
+from world.robot.kinematics import HSRKinematics
+from world.robot.names import (
     ARM_JOINTS,
     BASE_JOINTS,
     CAMERA_NAME,
@@ -42,14 +42,20 @@ from world.names import (
     HSRB_MJCF,
     PALM_BODY,
 )
-from world.object_spec import ObjectSpec, available_objects, load_object_spec
-from world.placement import ObjectPlacement
-from world.readings import BasePose, FingerContactForces, JointState, RGBDFrame, Wrench
-from world.referee import ObjectContacts, Referee, RefereeReport
-from world.robot_spec import RobotSpec, available_robots, load_robot_spec
-from world.scene import Scene, build_scene
-from world.scene_spec import SceneSpec, available_scenes, load_scene_spec
+from world.robot.readings import (
+    BasePose,
+    FingerContactForces,
+    JointState,
+    RGBDFrame,
+    Wrench,
+)
+from world.robot.spec import RobotSpec, available_robots, load_robot_spec
+from world.scene.compose import Scene, build_scene
+from world.scene.objects import ObjectSpec, available_objects, load_object_spec
+from world.scene.placement import ObjectPlacement
+from world.scene.spec import SceneSpec, available_scenes, load_scene_spec
 from world.sim import Controller, ResetInfo, Sim
+from world.wholebody.motion import MotionSource
 
 __all__ = (
     "ARM_JOINTS",
@@ -68,13 +74,10 @@ __all__ = (
     "HSRKinematics",
     "JointState",
     "MotionSource",
-    "ObjectContacts",
     "ObjectPlacement",
     "ObjectSpec",
     "PlacementError",
     "RGBDFrame",
-    "Referee",
-    "RefereeReport",
     "ResetInfo",
     "RobotSpec",
     "Scene",

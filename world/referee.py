@@ -15,7 +15,7 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from world.names import CAMERA_NAME
+from world.robot.names import CAMERA_NAME
 from world.sim import Sim
 
 __all__ = ("ObjectContacts", "Referee", "RefereeReport")

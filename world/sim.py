@@ -25,7 +25,8 @@ from numpy.typing import NDArray
 
 from world.errors import ControllerPeriodError, PlacementError
 from world.joints import ModelIndex
-from world.names import (
+from world.render import RenderPool
+from world.robot.names import (
     ARM_JOINTS,
     BASE_JOINTS,
     DISTAL_PAD_OFFSET_RAD,
@@ -36,14 +37,13 @@ from world.names import (
     TORSO_JOINT,
     TORSO_LIFT_RATIO,
 )
-from world.object_spec import ObjectSpec, load_object_spec
-from world.placement import ObjectPlacement, placement_pose, sample_placement
-from world.render import RenderPool
-from world.robot_spec import RobotSpec, load_robot_spec
-from world.scene import Scene, build_scene
-from world.scene_spec import SceneSpec, load_scene_spec
+from world.robot.spec import RobotSpec, load_robot_spec
+from world.scene.compose import Scene, build_scene
+from world.scene.objects import ObjectSpec, load_object_spec
+from world.scene.placement import ObjectPlacement, placement_pose, sample_placement
+from world.scene.spec import SceneSpec, load_scene_spec
 
-__all__ = ("Controller", "ResetInfo", "Sim", "gripper_angle_for_width")
+__all__ = ("Controller", "ResetInfo", "Sim")
 
 #: Relative tolerance when checking that a period is a whole number of steps.
 _PERIOD_RTOL = 1e-9
@@ -93,21 +93,11 @@ class _Scheduled:
     every: int  # physics steps per call
 
 
-def gripper_angle_for_width(robot: RobotSpec, width_m: float) -> float:
-    """``hand_motor_joint`` angle for a fingertip opening [rad] (facts' inverse).
-
-    ``q = asin((width / 2 - tip_offset) / proximal_length)``, clipped to the joint.
-    """
-    g = robot.gripper
-    s = (0.5 * width_m - g.tip_offset_m) / g.proximal_length_m
-    return math.asin(min(1.0, max(-1.0, s)))
-
-
 class Sim:
     """A MuJoCo scene with a fixed timestep, stepped in sim time.
 
     Args:
-        scene: a compiled scene from :func:`world.scene.build_scene`.
+        scene: a compiled scene from :func:`world.scene.compose.build_scene`.
     """
 
     def __init__(self, scene: Scene) -> None:
@@ -339,7 +329,7 @@ class Sim:
                 BASE_JOINTS[2]: math.radians(start.yaw_deg),
                 HEAD_JOINTS[0]: start.head_pan_rad,
                 HEAD_JOINTS[1]: start.head_tilt_rad,
-                GRIPPER_JOINT: gripper_angle_for_width(robot, start.gripper_width_m),
+                GRIPPER_JOINT: robot.gripper.angle_for_width(start.gripper_width_m),
             }
         )
         for name, value in q.items():

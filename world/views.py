@@ -6,7 +6,7 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from world.names import CAMERA_NAME
+from world.robot.names import CAMERA_NAME
 from world.sim import Sim
 
 __all__ = ("trial_views",)

@@ -70,7 +70,7 @@ configurations:                   # [m] for arm_lift_joint, [rad] otherwise
   pregrasp_coffee_table: {arm_lift_joint: 0.1, arm_flex_joint: -1.4, arm_roll_joint: 0.0, wrist_flex_joint: -0.17, wrist_roll_joint: 0.0}
   head_neutral: {head_pan_joint: 0.0, head_tilt_joint: 0.0}
 
-# The whole-body server (world/wholebody.py, docs/wholebody.md). sigma_l / sigma_h
+# The whole-body server (world/wholebody/server.py, docs/wholebody.md). sigma_l / sigma_h
 # are singular values of the arm's 3x5 position Jacobian at the grasp point; with
 # them the base joins for the last ~5 cm of the arm's reach (calibration:
 # docs/wholebody/calibrate_sigma.py). The original used 0.07 / 0.12 on its weighted

@@ -13,9 +13,9 @@ from __future__ import annotations
 import numpy as np
 
 from world import HSR, Sim
-from world.kinematics import HSRKinematics
-from world.names import ARM_JOINTS, GRASP_SITE
-from world.reach import ReachCheck
+from world.robot.kinematics import HSRKinematics
+from world.robot.names import ARM_JOINTS, GRASP_SITE
+from world.wholebody.reach import ReachCheck
 
 #: Grasp heights: 3.5 cm above each table top (the centroid of a 7 cm box).
 HEIGHTS_M = {"dining_table": 0.775, "coffee_table": 0.455}

@@ -7,9 +7,9 @@ import os
 from pathlib import Path
 
 from common.errors import InputError
-from executive.campaign import load_campaign, plan_trials, run_campaign
-from executive.campaign_trial import run_campaign_trial
-from executive.report import write_report
+from executive.campaign.campaign import load_campaign, plan_trials, run_campaign
+from executive.campaign.report import write_report
+from executive.campaign.worker import run_campaign_trial
 
 __all__ = ("register",)
 

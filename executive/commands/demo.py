@@ -6,8 +6,8 @@ import argparse
 from pathlib import Path
 
 from common.paths import REPO_ROOT
-from world.demonstrator_spec import load_demo_spec
-from world.recorder import record_demonstration, write_demonstration_csv
+from world.demonstrator.recorder import record_demonstration, write_demonstration_csv
+from world.demonstrator.spec import load_demo_spec
 
 __all__ = ("register",)
 

@@ -10,10 +10,10 @@ import cv2
 
 from common.errors import InputError
 from executive.commands.tree import parse_arg
-from executive.registry import default_registry
-from executive.rig import build_rig
-from executive.trees import load_tree
-from executive.trial import Faults, TrialRequest, run_trial
+from executive.trees.loader import load_tree
+from executive.trees.registry import default_registry
+from executive.trial.rig import build_rig
+from executive.trial.run import Faults, TrialRequest, run_trial
 from world.views import trial_views
 
 __all__ = ("register",)

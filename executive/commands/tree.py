@@ -13,10 +13,10 @@ import argparse
 import py_trees
 
 from common.errors import InputError
-from executive.builder import build_tree
-from executive.registry import default_registry
-from executive.tree_spec import ArgValue
-from executive.trees import load_tree
+from executive.trees.builder import build_tree
+from executive.trees.loader import load_tree
+from executive.trees.registry import default_registry
+from executive.trees.spec import ArgValue
 
 __all__ = ("parse_arg", "register")
 

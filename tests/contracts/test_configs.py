@@ -15,19 +15,18 @@ import numpy as np
 import pytest
 
 from common import REPO_ROOT, configs_dir, load_yaml
-from executive.builder import build_tree
-from executive.campaign import load_campaign, resolve_task
-from executive.registry import default_registry
-from executive.rig import Rig, cached_rig
+from executive.campaign.campaign import load_campaign, resolve_task
 from executive.runner import SimClock, preorder
-from executive.tree_spec import SkillSpec, iter_nodes
-from executive.trees import load_tree
+from executive.trees.builder import build_tree
+from executive.trees.loader import load_tree
+from executive.trees.registry import default_registry
+from executive.trees.spec import SkillSpec, iter_nodes
+from executive.trial.rig import Rig, cached_rig
 from primitives import DMP, PrimitiveLibrary, default_library_path, load_demonstration
 from skills.context import SkillContext
 from skills.skill import Skill
 from world import (
     HSRB_MJCF,
-    Referee,
     Sim,
     available_objects,
     available_scenes,
@@ -35,7 +34,8 @@ from world import (
     load_robot_spec,
     load_scene_spec,
 )
-from world.demonstrator_spec import load_demo_spec
+from world.demonstrator.spec import load_demo_spec
+from world.referee import Referee
 
 CONFIGS = configs_dir()
 #: Which files each loader claims, as globs under configs/ (test_every_file_is_checked).

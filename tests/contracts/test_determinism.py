@@ -16,8 +16,8 @@ import numpy as np
 import pytest
 
 from common import REPO_ROOT
-from executive.rig import cached_rig
-from executive.trial import TrialRequest, run_trial
+from executive.trial.rig import cached_rig
+from executive.trial.run import TrialRequest, run_trial
 
 TASK = REPO_ROOT / "configs" / "tasks" / "grasp.yaml"
 SCENE, OBJECT = "dining_table", "noodle_box"

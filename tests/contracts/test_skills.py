@@ -1,6 +1,6 @@
 """Every registered skill keeps the Skill contract, on paper and on the robot.
 
-Looped over :func:`executive.registry.default_registry` (STYLE principle 19), so a
+Looped over :func:`executive.trees.registry.default_registry` (STYLE principle 19), so a
 new skill is checked the moment it is registered: its params reject unknown keys
 with the file and line, its ports name keys some registered skill writes, and on
 the simulated HSR every tick returns a valid status (a FAILURE with a typed
@@ -18,8 +18,8 @@ import pytest
 from py_trees.common import Status
 
 from common import ConfigError, parse_spec
-from executive.registry import default_registry
-from executive.rig import Rig
+from executive.trees.registry import default_registry
+from executive.trial.rig import Rig
 from skills.failure import FailureReason
 from skills.keys import GRASP_WIDTH, PLACE_TARGET, TARGET_POSE, is_valid_key
 from skills.skill import Skill
@@ -33,7 +33,7 @@ from tests.skills.robot_rig import (
     module_rig,
     robot_motion,
 )
-from world.wholebody_goals import GoalState
+from world.wholebody.goals import GoalState
 
 REGISTRY = default_registry()
 NAMES = REGISTRY.names()

@@ -5,7 +5,7 @@ from __future__ import annotations
 import os
 from typing import Any
 
-from executive.campaign import TrialSpec
+from executive.campaign.campaign import TrialSpec
 
 
 def seeded_trial(trial: TrialSpec) -> dict[str, Any]:

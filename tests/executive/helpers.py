@@ -6,9 +6,9 @@ import textwrap
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-from executive.builder import build_tree
 from executive.runner import Runner, RunObserver, RunResult, RunSettings, SimClock
-from executive.trees import load_tree
+from executive.trees.builder import build_tree
+from executive.trees.loader import load_tree
 from tests.executive.fakes import FakeSim
 from tests.executive.stubs import STUBS
 from tests.skills.fakes import make_context

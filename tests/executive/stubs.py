@@ -10,7 +10,7 @@ from py_trees.common import Status
 from pydantic import Field
 
 from common import SPEC_CONFIG
-from executive.registry import SkillRegistry
+from executive.trees.registry import SkillRegistry
 from skills import FailureReason, Skill
 
 ScriptStep = Literal["running", "success", "failure"]

@@ -13,13 +13,13 @@ import py_trees
 import pytest
 from py_trees.common import ParallelPolicy, Status
 
-from executive.builder import build_tree
-from executive.decorators import SimTimeout
 from executive.errors import UnknownSkillError
-from executive.registry import SkillRegistry
 from executive.runner import preorder
-from executive.tree_spec import iter_nodes
-from executive.trees import load_tree
+from executive.trees.builder import build_tree
+from executive.trees.decorators import SimTimeout
+from executive.trees.loader import load_tree
+from executive.trees.registry import SkillRegistry
+from executive.trees.spec import iter_nodes
 from skills import node_path
 from tests.executive.stubs import STUBS, Scripted, Write
 from tests.skills.fakes import FakeClock, make_context

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from common import ConfigError
-from executive.campaign import (
+from executive.campaign.campaign import (
     CampaignSpec,
     load_campaign,
     plan_trials,

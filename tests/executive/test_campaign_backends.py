@@ -6,8 +6,13 @@ from pathlib import Path
 
 import pytest
 
-from executive.campaign import load_campaign, plan_trials, read_results, run_campaign
-from executive.campaign_trial import run_campaign_trial
+from executive.campaign.campaign import (
+    load_campaign,
+    plan_trials,
+    read_results,
+    run_campaign,
+)
+from executive.campaign.worker import run_campaign_trial
 
 #: Fields that depend on nothing but the seed (wall times and paths to files differ).
 DETERMINISTIC = ("status", "failure", "referee", "sim_time_s", "base_travel_m", "paths")

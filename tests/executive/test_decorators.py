@@ -11,9 +11,9 @@ import pytest
 from py_trees.behaviours import Running, StatusQueue, Success
 from py_trees.common import Status
 
-from executive import builder
-from executive.decorators import SimTimeout
 from executive.errors import RunnerError
+from executive.trees import builder
+from executive.trees.decorators import SimTimeout
 from skills import FailureReason
 from tests.skills.fakes import FakeClock, make_context
 from tests.skills.lifecycle import LifecycleTracker

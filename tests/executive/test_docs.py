@@ -5,9 +5,9 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from executive import build_tree, default_registry, load_tree
-from executive.tree_spec import DecoratorKind, iter_nodes
-from executive.trees import NODE_KINDS
+from executive.trees import build_tree, default_registry, load_tree
+from executive.trees.loader import NODE_KINDS
+from executive.trees.spec import DecoratorKind, iter_nodes
 
 DOC = Path(__file__).resolve().parents[2] / "docs" / "trees.md"
 TASKS = Path(__file__).resolve().parents[2] / "configs" / "tasks"

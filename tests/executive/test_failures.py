@@ -11,7 +11,7 @@ from pathlib import Path
 import py_trees
 from py_trees.common import Status
 
-from executive.failures import failure_chain, find_failure
+from executive.trees.failures import failure_chain, find_failure
 from skills import FailureReason
 from tests.executive.helpers import run_tree, write_tree
 

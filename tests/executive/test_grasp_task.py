@@ -15,9 +15,9 @@ from pathlib import Path
 import pytest
 
 from common import REPO_ROOT
-from executive.judge import outcome_class
-from executive.rrd_reader import RecordingReader, verify_recording
-from executive.trial import Faults, TrialRequest, run_trial
+from executive.recording.reader import RecordingReader, verify_recording
+from executive.trial.judge import outcome_class
+from executive.trial.run import Faults, TrialRequest, run_trial
 
 GRASP = REPO_ROOT / "configs" / "tasks" / "grasp.yaml"
 OBJECTS = (

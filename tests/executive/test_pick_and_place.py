@@ -13,10 +13,10 @@ import json
 import pytest
 
 from common import REPO_ROOT
-from executive.judge import outcome_class
-from executive.registry import default_registry
-from executive.trees import load_tree
-from executive.trial import TrialRequest, run_trial
+from executive.trees.loader import load_tree
+from executive.trees.registry import default_registry
+from executive.trial.judge import outcome_class
+from executive.trial.run import TrialRequest, run_trial
 
 PICK_AND_PLACE = REPO_ROOT / "configs" / "tasks" / "pick_and_place.yaml"
 #: The place point is 0.15 m to the side of the pick-up point: the object moves

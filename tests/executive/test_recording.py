@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 from py_trees.common import Status
 
-from executive.blueprint import (
+from executive.errors import RecordingError
+from executive.recording.blueprint import (
     CAMERA_DEPTH,
     CAMERA_RGB,
     EVENTS_FAILURES,
@@ -16,11 +17,10 @@ from executive.blueprint import (
     SIM_TIMELINE,
     TREE_STRUCTURE,
 )
-from executive.errors import RecordingError
-from executive.recording import RunRecording, entity_path
-from executive.rrd_reader import RecordingReader, verify_recording
+from executive.recording.reader import RecordingReader, verify_recording
+from executive.recording.run_recording import RunRecording, entity_path
+from executive.recording.tree_recorder import TreeRecorder, status_entity
 from executive.runner import RunResult
-from executive.tree_recorder import TreeRecorder, status_entity
 from tests.executive.helpers import run_tree, write_tree
 
 TREE = """

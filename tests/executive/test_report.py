@@ -9,8 +9,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from executive.campaign import CampaignSpec
-from executive.report import summarise, wilson_interval, write_report
+from executive.campaign.campaign import CampaignSpec
+from executive.campaign.report import summarise, wilson_interval, write_report
 
 # Reference values of the Wilson score interval computed by hand (z = 1.96).
 WILSON_TOL = 5e-4  # the published tables round to 3-4 digits

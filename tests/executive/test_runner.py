@@ -10,7 +10,6 @@ import pytest
 from py_trees.common import Status
 
 from common.errors import InputError
-from executive.builder import build_tree
 from executive.errors import LockstepError, RunnerError, TickPeriodError
 from executive.runner import (
     Runner,
@@ -20,7 +19,8 @@ from executive.runner import (
     SimClock,
     TickRecord,
 )
-from executive.trees import load_tree
+from executive.trees.builder import build_tree
+from executive.trees.loader import load_tree
 from skills import FailureReason
 from tests.executive.fakes import FakeSim
 from tests.executive.helpers import run_tree, write_tree

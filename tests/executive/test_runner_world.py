@@ -7,15 +7,9 @@ from pathlib import Path
 import pytest
 from py_trees.common import Status
 
-from executive import (
-    Runner,
-    RunResult,
-    RunSettings,
-    SimClock,
-    TickPeriodError,
-    build_tree,
-    load_tree,
-)
+from executive.errors import TickPeriodError
+from executive.runner import Runner, RunResult, RunSettings, SimClock
+from executive.trees import build_tree, load_tree
 from skills import FailureReason
 from tests.executive.helpers import write_tree
 from tests.executive.stubs import STUBS

@@ -27,7 +27,8 @@ from executive.errors import (
     UnknownSkillError,
     UnwrittenKeyError,
 )
-from executive.tree_spec import (
+from executive.trees.loader import NODE_KINDS, load_tree
+from executive.trees.spec import (
     DecoratorKind,
     DecoratorSpec,
     ParallelPolicyKind,
@@ -39,7 +40,6 @@ from executive.tree_spec import (
     TimeoutSettings,
     iter_nodes,
 )
-from executive.trees import NODE_KINDS, load_tree
 from skills import FailureReason
 from tests.executive.stubs import STUBS, ScriptedParams, WaitParams
 

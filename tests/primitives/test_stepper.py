@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from primitives import DMP, DMPStepper, InvalidArgumentError, MotionNotStartedError
 from tests.primitives.conftest import smooth_demo
-from world.motion import MotionSource
+from world.wholebody.motion import MotionSource
 
 #: The issue's bound on stepping against the rollout at the same dt [units]
 #: (both use the same exact discretisation: ~1e-13 is measured).

@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any, cast
 
 from skills.context import RobotHandles
-from world.wholebody_goals import Goal, GoalState, MotionOutcome, MotionResult
+from world.wholebody.goals import Goal, GoalState, MotionOutcome, MotionResult
 
 
 class FakeServer:

@@ -26,12 +26,12 @@ from py_trees.behaviour import Behaviour
 from py_trees.common import Status
 
 from common.errors import ConfigError
-from executive.builder import build_tree
 from executive.errors import SkillParamsError
-from executive.registry import default_registry
-from executive.rig import Rig, cached_rig
 from executive.runner import SimClock
-from executive.trees import load_tree
+from executive.trees.builder import build_tree
+from executive.trees.loader import load_tree
+from executive.trees.registry import default_registry
+from executive.trial.rig import Rig, cached_rig
 from skills.context import RobotHandles, SkillContext
 from skills.failure import Failure
 from skills.keys import TARGET_POSE
@@ -39,7 +39,7 @@ from skills.sequenced import SequencedSkill
 from skills.skill import Skill
 from skills.target import Target
 from world import ARM_JOINTS, BASE_JOINTS, ObjectPlacement
-from world.wholebody_goals import GoalState, MotionOutcome
+from world.wholebody.goals import GoalState, MotionOutcome
 
 #: The rig of the skill tests: the paper's dining table with the noodle box, the
 #: object the demonstrations were recorded with (configs/demos/grasp_dining.yaml).
@@ -51,7 +51,7 @@ TICK_S = 0.1
 #: 0.15 m behind the near edge, on the shoulder's line), box square to the robot.
 GRASPABLE = ObjectPlacement(x_from_near_edge_m=0.15, y_m=0.078, yaw_rad=0.0)
 #: An empty table: the object lies on the floor behind the robot, out of view
-#: (the same idea as executive.trial's ``empty_table`` fault).
+#: (the same idea as executive.trial.run's ``empty_table`` fault).
 EMPTY_TABLE = ObjectPlacement(x_from_near_edge_m=-1.6, y_m=0.0, yaw_rad=0.0)
 
 #: After preemption the robot must be still within this much sim time [s]

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from py_trees.common import Status
 
-from executive.rig import Rig
+from executive.trial.rig import Rig
 from skills.align import Align, AlignParams
 from skills.detect import Detect
 from skills.errors import MissingInputError, SkillSetupError
@@ -36,7 +36,7 @@ from tests.skills.robot_rig import (
     robot_motion,
     set_target,
 )
-from world.wholebody_goals import BasePoseGoal, GoalState
+from world.wholebody.goals import BasePoseGoal, GoalState
 
 #: The dining table's near edge, x in the world [m] (configs/scenes).
 NEAR_EDGE_X_M = 0.45

@@ -10,7 +10,7 @@ import py_trees
 import pytest
 from py_trees.common import Status
 
-from executive.rig import Rig
+from executive.trial.rig import Rig
 from skills.detect import Detect, DetectParams
 from skills.errors import SkillSetupError
 from skills.failure import FailureReason

@@ -12,7 +12,7 @@ import pytest
 from py_trees.common import Status
 
 from common import REPO_ROOT
-from executive.rig import Rig
+from executive.trial.rig import Rig
 from primitives import PrimitiveLibrary
 from skills.align import Align
 from skills.detect import Detect

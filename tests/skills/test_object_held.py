@@ -9,7 +9,7 @@ import py_trees
 import pytest
 from py_trees.common import Status
 
-from executive.rig import Rig
+from executive.trial.rig import Rig
 from skills.failure import FailureReason
 from skills.keys import GRASP_WIDTH
 from skills.object_held import ObjectHeld, ObjectHeldParams

@@ -12,7 +12,7 @@ import py_trees
 import pytest
 from py_trees.common import Status
 
-from executive.rig import Rig, cached_rig
+from executive.trial.rig import Rig, cached_rig
 from skills.align import Align
 from skills.detect import Detect, DetectParams
 from skills.errors import SkillSetupError
@@ -59,7 +59,7 @@ DROP_PHASES = [*PHASES[:5], "hand down", *PHASES[5:]]
 #: the hand is, and the hand reaches the goal within 1 cm).
 PLACED_WITHIN_M = 0.03
 #: "Upright" for the referee's ground truth: the object's up axis within this of
-#: vertical [deg] (executive/judge.py judges placed with 20 deg too).
+#: vertical [deg] (executive/trial/judge.py judges placed with 20 deg too).
 UPRIGHT_DEG = 20.0
 #: A toppled bottle lies: its up axis more than this from vertical [deg].
 TOPPLED_DEG = 60.0

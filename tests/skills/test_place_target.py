@@ -12,7 +12,7 @@ import py_trees
 import pytest
 from py_trees.common import Status
 
-from executive.rig import Rig
+from executive.trial.rig import Rig
 from skills.detect import Detect, DetectParams
 from skills.failure import FailureReason
 from skills.keys import PLACE_TARGET, TARGET_POSE
@@ -31,7 +31,7 @@ from tests.skills.robot_rig import (
     robot_motion,
 )
 from world.perception import OrientedBox
-from world.wholebody_goals import BasePoseGoal, GoalState
+from world.wholebody.goals import BasePoseGoal, GoalState
 
 #: Offsets are applied exactly (pure geometry) [m].
 EXACT_M = 1e-9

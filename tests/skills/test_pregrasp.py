@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from py_trees.common import Status
 
-from executive.rig import Rig
+from executive.trial.rig import Rig
 from skills.errors import SkillSetupError
 from skills.failure import FailureReason
 from skills.pregrasp import Pregrasp, PregraspParams
@@ -28,7 +28,7 @@ from tests.skills.robot_rig import (
     set_target,
 )
 from world import ARM_JOINTS
-from world.wholebody_goals import ArmConfigurationGoal, MotionOutcome
+from world.wholebody.goals import ArmConfigurationGoal, MotionOutcome
 
 #: Joints end within the goal's tolerance (PregraspParams.tolerance_rad, 0.01) plus
 #: what the servos settle by after the goal succeeded [m or rad].

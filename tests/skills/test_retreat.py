@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from py_trees.common import Status
 
-from executive.rig import Rig
+from executive.trial.rig import Rig
 from skills.errors import SkillSetupError
 from skills.failure import FailureReason
 from skills.pregrasp import Pregrasp

@@ -12,7 +12,7 @@ from typing import Any, cast
 import pytest
 from py_trees.common import Status
 
-from executive.rig import Rig
+from executive.trial.rig import Rig
 from skills.context import RobotHandles
 from skills.errors import SkillSetupError
 from skills.failure import FailureReason
@@ -29,7 +29,7 @@ from tests.skills.robot_rig import (
     module_rig,
     preempt_while_moving,
 )
-from world.wholebody_goals import ArmConfigurationGoal
+from world.wholebody.goals import ArmConfigurationGoal
 
 R, S, F, INVALID = Status.RUNNING, Status.SUCCESS, Status.FAILURE, Status.INVALID
 

@@ -8,12 +8,12 @@ from typing import Any, cast
 import numpy as np
 import pytest
 
-from executive.rig import Rig
+from executive.trial.rig import Rig
 from skills.failure import FailureReason
 from skills.steps import RUNNING, CheckStep, GoalStep, StepStatus, WaitStep
 from tests.skills.fake_robot import FakeServer, fake_robot
 from tests.skills.robot_rig import TICK_S, SkillDriver, module_rig
-from world.wholebody_goals import (
+from world.wholebody.goals import (
     ArmConfigurationGoal,
     GoalState,
     MotionOutcome,

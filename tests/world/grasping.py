@@ -14,9 +14,10 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import NDArray
 
-from world import ARM_JOINTS, GRASP_SITE, HSR, HSRKinematics, Referee, Sim
-from world.placement import ObjectPlacement
-from world.shapes import Primitive, expand_shape, lowest_point_m
+from world import ARM_JOINTS, GRASP_SITE, HSR, HSRKinematics, Sim
+from world.referee import Referee
+from world.scene.placement import ObjectPlacement
+from world.scene.shapes import Primitive, expand_shape, lowest_point_m
 
 #: Opening the fingers need beyond the object to close around it [m].
 FIT_MARGIN_M = 0.012

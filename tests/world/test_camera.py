@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 from tests.world.grasping import SHOULDER_Y_M, drive_base_to, look_at
-from world import HSR, HSRKinematics, Referee, Sim, available_objects
-from world.names import ARM_JOINTS
+from world import HSR, HSRKinematics, Sim, available_objects
+from world.referee import Referee
+from world.robot.names import ARM_JOINTS
 
 MIN_PIXELS = 400  # the smallest view of an object (a ball, far) covers ~1400 px
 #: The object's pixels have its colour, shaded: the same hue (cosine of the RGB

@@ -11,7 +11,8 @@ from __future__ import annotations
 import pytest
 
 from tests.world.grasping import fits_gripper, hold_test
-from world import HSR, HSRKinematics, Referee, Sim, available_objects
+from world import HSR, HSRKinematics, Sim, available_objects
+from world.referee import Referee
 
 SLIP_TOL_M = 0.01  # the object moves < 1 cm in the hand over the 10 s of transport
 LIFTED_M = 0.05  # held at least this far above the table at the end

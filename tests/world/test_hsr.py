@@ -7,8 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from world import HSR, Referee, Sim, UnknownNameError
-from world.names import ARM_JOINTS, GRIPPER_JOINT
+from world import HSR, Sim, UnknownNameError
+from world.referee import Referee
+from world.robot.names import ARM_JOINTS, GRIPPER_JOINT
 
 SPEED_TOL = 0.01  # [m/s or rad/s] the servos track a steady command closely
 RAMP_TOL = 0.02  # [m/s] the applied ramp lags the ideal one by one period at most

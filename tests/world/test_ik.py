@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from world.ik import (
+from world.wholebody.ik import (
     DampingParams,
     capability,
     limit_joint_velocities,

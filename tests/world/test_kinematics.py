@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from world import HSRB_MJCF, HSRKinematics, UnknownNameError
-from world.names import (
+from world.robot.names import (
     ARM_JOINTS,
     BASE_JOINTS,
     CAMERA_BODY,

@@ -11,7 +11,13 @@ import pinocchio as pin
 import pytest
 
 from world import HSRB_MJCF, load_robot_spec
-from world.names import ARM_JOINTS, CAMERA_NAME, GRASP_SITE, GRIPPER_JOINT, PALM_BODY
+from world.robot.names import (
+    ARM_JOINTS,
+    CAMERA_NAME,
+    GRASP_SITE,
+    GRIPPER_JOINT,
+    PALM_BODY,
+)
 
 LIMIT_TOL = 1e-9  # limits are copied digit for digit
 MASS_TOL_KG = 1e-6  # masses are copied digit for digit

@@ -13,8 +13,7 @@ import numpy as np
 import pytest
 from numpy.typing import NDArray
 
-from world import HSR, HSRKinematics, Referee, Sim, load_scene_spec
-from world.object_spec import ObjectSpec
+from world import HSR, HSRKinematics, Sim, load_scene_spec
 from world.perception import (
     Arrangement,
     Detection,
@@ -29,8 +28,10 @@ from world.perception import (
     render_training_views,
     table_view_target,
 )
-from world.placement import ObjectPlacement
-from world.readings import RGBDFrame
+from world.referee import Referee
+from world.robot.readings import RGBDFrame
+from world.scene.objects import ObjectSpec
+from world.scene.placement import ObjectPlacement
 
 #: Eq. (8) averages the visible surface only: the benchmark's largest mean error
 #: over these objects is 44 mm (noodle box, dining table); 60 mm still catches a

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from common import REPO_ROOT
-from world.demonstrator_spec import load_demo_spec
+from world.demonstrator.spec import load_demo_spec
 
 DOCS = REPO_ROOT / "docs"
 

@@ -29,7 +29,7 @@ from world.perception import (
     point_cloud,
 )
 from world.perception.clusters import cluster_objects
-from world.readings import RGBDFrame
+from world.robot.readings import RGBDFrame
 
 #: Back-projection is exact up to float32 depth: 1e-6 m at 1 m.
 PROJECTION_TOL_M = 1e-6

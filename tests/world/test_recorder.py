@@ -17,9 +17,9 @@ from scipy.spatial.transform import Rotation
 from common import REPO_ROOT, configs_dir
 from executive.cli import main
 from primitives import DMP, PrimitiveLibrary, default_library_path, load_demonstration
-from world.demonstrator_path import DemonstratorPath
-from world.demonstrator_spec import load_demo_spec
-from world.recorder import record_demonstration
+from world.demonstrator.path import DemonstratorPath
+from world.demonstrator.recorder import record_demonstration
+from world.demonstrator.spec import load_demo_spec
 
 #: The issue's bounds on the tracked path against the demonstrator's true path.
 POSITION_RMS_TOL_M = 0.005

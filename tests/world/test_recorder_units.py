@@ -16,15 +16,15 @@ from common import ConfigError, configs_dir
 from executive.cli import main
 from primitives import load_demonstration
 from world import HSRKinematics, load_robot_spec
-from world.demonstrator_board import MarkerBoard
-from world.demonstrator_path import DemonstratorPath
-from world.demonstrator_spec import BoardSpec, WaypointSpec, load_demo_spec
-from world.recorder import (
+from world.demonstrator.board import MarkerBoard
+from world.demonstrator.path import DemonstratorPath
+from world.demonstrator.recorder import (
     R_SITE_GRASP,
     Recording,
     pose_to_xyzrpy,
     write_demonstration_csv,
 )
+from world.demonstrator.spec import BoardSpec, WaypointSpec, load_demo_spec
 
 #: A board drawn into a 640 x 480 image at 0.5 m is located to 1 mm and 0.3 deg
 #: (sub-pixel corners on a sharp, noise-free image).

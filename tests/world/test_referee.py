@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from world import HSR, Referee, Sim
+from world import HSR, Sim
+from world.referee import Referee
 
 HEIGHT_TOL_M = 2e-3  # resting objects sink < 2 mm into the top
 

@@ -19,7 +19,7 @@ from world import (
     load_scene_spec,
 )
 from world.errors import WorldConfigError
-from world.scene_spec import ObstacleSpec
+from world.scene.spec import ObstacleSpec
 
 TABLES = ("dining_table", "coffee_table")
 REST_TOL_M = 2e-3  # an object at rest sinks < 2 mm into the top (soft contact + drop)

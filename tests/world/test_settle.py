@@ -7,7 +7,8 @@ import dataclasses
 import numpy as np
 import pytest
 
-from world import Referee, Sim, available_objects, load_scene_spec
+from world import Sim, available_objects, load_scene_spec
+from world.referee import Referee
 
 STAY_S = 5.0  # the hold time
 DRIFT_TOL_M = 1e-3  # resting objects do not creep

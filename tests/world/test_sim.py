@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 
 from common import InputError
-from world import HSR, ControllerPeriodError, Referee, Sim
-from world.placement import ObjectPlacement
+from world import HSR, ControllerPeriodError, Sim
+from world.referee import Referee
+from world.scene.placement import ObjectPlacement
 
 SETTLED_SPEED = 1e-3  # [m/s] the object is at rest after reset
 

@@ -8,9 +8,7 @@ import numpy as np
 import pytest
 
 from world import HSR, Sim
-from world.linear_motion import LinearMotion
-from world.wholebody import WholeBodyServer
-from world.wholebody_goals import (
+from world.wholebody.goals import (
     ArmConfigurationGoal,
     BasePoseGoal,
     FollowMotionGoal,
@@ -19,6 +17,8 @@ from world.wholebody_goals import (
     MotionOutcome,
     MotionResult,
 )
+from world.wholebody.linear_motion import LinearMotion
+from world.wholebody.server import WholeBodyServer
 
 GOAL_TOL_M = 0.01  # the 1 cm
 BASE_STILL_M = 0.01  # "base travel under 1 cm" for arm-reachable goals

@@ -1,9 +1,10 @@
 """Scenes with several objects, for identification and for learning appearances.
 
 :func:`world.build_scene` puts one object on the table. :func:`build_arrangement`
-starts from its uncompiled model (:func:`world.scene.compose_spec`) and adds more
+starts from its uncompiled model (:func:`world.scene.compose.compose_spec`) and adds
+more
 objects as free bodies, built from their object files the same way (one geom per
-primitive of :func:`world.shapes.expand_shape`, the file's colour and friction).
+primitive of :func:`world.scene.shapes.expand_shape`, the file's colour and friction).
 The first object is the Sim's own (``Scene.obj``); every object starts parked on
 the floor behind the robot, out of the head camera's view, and
 :func:`arrange_objects` puts the chosen ones on the table.
@@ -19,12 +20,12 @@ import mujoco
 import numpy as np
 
 from world.errors import WorldConfigError
-from world.object_spec import ObjectSpec, load_object_spec
-from world.placement import ObjectPlacement, placement_pose
-from world.robot_spec import RobotSpec, load_robot_spec
-from world.scene import Scene, compose_spec, table_pose
-from world.scene_spec import SceneSpec, load_scene_spec
-from world.shapes import expand_shape, lowest_point_m, primitive_volume_m3
+from world.robot.spec import RobotSpec, load_robot_spec
+from world.scene.compose import Scene, compose_spec, table_pose
+from world.scene.objects import ObjectSpec, load_object_spec
+from world.scene.placement import ObjectPlacement, placement_pose
+from world.scene.shapes import expand_shape, lowest_point_m, primitive_volume_m3
+from world.scene.spec import SceneSpec, load_scene_spec
 from world.sim import Sim
 
 __all__ = ("Arrangement", "arrange_objects", "build_arrangement", "parking_pose")

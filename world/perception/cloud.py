@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from world.readings import RGBDFrame
+from world.robot.readings import RGBDFrame
 
 __all__ = ("PointCloud", "point_cloud")
 

@@ -13,7 +13,7 @@ from numpy.typing import NDArray
 
 from world.perception.cloud import point_cloud
 from world.perception.plane import Plane
-from world.readings import RGBDFrame
+from world.robot.readings import RGBDFrame
 
 __all__ = ("near_edge_distance_m",)
 

@@ -16,9 +16,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from world.hsr import HSR
-from world.kinematics import HSRKinematics
-from world.names import BASE_JOINTS, CAMERA_NAME, HEAD_JOINTS
+from world.robot.hsr import HSR
+from world.robot.kinematics import HSRKinematics
+from world.robot.names import BASE_JOINTS, CAMERA_NAME, HEAD_JOINTS
 
 __all__ = ("HeadAngles", "head_angles_to_look_at", "look_at")
 

@@ -27,7 +27,7 @@ from world.perception.detection import (
 )
 from world.perception.plane import PlaneSearch
 from world.perception.segmentation import ObjectCandidate, Segmentation, segment_cloud
-from world.readings import RGBDFrame
+from world.robot.readings import RGBDFrame
 
 __all__ = ("Perception", "PerceptionParams")
 

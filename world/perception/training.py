@@ -16,9 +16,6 @@ from pathlib import Path
 
 import numpy as np
 
-from world.hsr import HSR
-from world.kinematics import HSRKinematics
-from world.object_spec import ObjectSpec, load_object_spec
 from world.perception.appearance import (
     AppearanceFeatures,
     AppearanceModel,
@@ -29,9 +26,12 @@ from world.perception.arrangement import arrange_objects, build_arrangement
 from world.perception.detection import NotDetected
 from world.perception.gaze import look_at
 from world.perception.perception import Perception
-from world.placement import sample_placement
-from world.readings import RGBDFrame
-from world.scene_spec import SceneSpec, load_scene_spec
+from world.robot.hsr import HSR
+from world.robot.kinematics import HSRKinematics
+from world.robot.readings import RGBDFrame
+from world.scene.objects import ObjectSpec, load_object_spec
+from world.scene.placement import sample_placement
+from world.scene.spec import SceneSpec, load_scene_spec
 from world.sim import Sim
 
 __all__ = ("learn_appearance_from_views", "render_training_views", "table_view_target")

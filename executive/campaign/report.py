@@ -1,0 +1,431 @@
+"""Campaign reports: the paper's Table 1 layout, intervals, reasons, plots.
+
+:func:`write_report` reads ``DIR/trials.jsonl`` and writes ``DIR/report.md`` with
+successes per object and surface beside the reference numbers, totals with Wilson
+95% score intervals, the failure reasons per cell, how often the robot's own
+failure reason agreed with the referee's, and two plots: a success heatmap and
+planned-versus-executed grasp-point paths (like the paper's Fig. 6).
+
+A trial counts as a success when the *referee* (ground truth) says so, as in the
+paper; the robot's own verdict is compared with it, not used for the table.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter, defaultdict
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from executive.campaign.campaign import RESULTS_FILE, CampaignSpec, read_results
+from executive.trial.judge import outcome_class
+
+__all__ = (
+    "CellStats",
+    "Interval",
+    "summarise",
+    "wilson_interval",
+    "write_report",
+)
+
+#: z for a two-sided 95% interval.
+_Z95 = 1.959963984540054
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class Interval:
+    """A proportion's confidence interval, both ends in [0, 1]."""
+
+    low: float
+    high: float
+
+
+def wilson_interval(successes: int, trials: int, z: float = _Z95) -> Interval:
+    r"""Wilson score interval for a binomial proportion (Wilson 1927).
+
+    .. math::
+        \frac{\hat p + \frac{z^2}{2n} \pm z \sqrt{\frac{\hat p(1-\hat p)}{n}
+        + \frac{z^2}{4n^2}}}{1 + \frac{z^2}{n}}
+
+    Args:
+        successes: number of successes, ``0 <= successes <= trials``.
+        trials: number of trials; 0 gives the uninformative ``[0, 1]``.
+        z: the normal quantile (1.96 for 95%).
+
+    Returns:
+        The interval.
+
+    Raises:
+        ValueError: ``successes`` outside ``[0, trials]``.
+    """
+    if not 0 <= successes <= trials:
+        raise ValueError(f"successes {successes} outside [0, {trials}]")
+    if trials == 0:
+        return Interval(low=0.0, high=1.0)
+    p = successes / trials
+    denom = 1.0 + z * z / trials
+    centre = p + z * z / (2 * trials)
+    half = z * math.sqrt(p * (1 - p) / trials + z * z / (4 * trials * trials))
+    # At k = 0 and k = n the bounds are exactly 0 and 1; do not let rounding move them.
+    low = 0.0 if successes == 0 else max(0.0, (centre - half) / denom)
+    high = 1.0 if successes == trials else min(1.0, (centre + half) / denom)
+    return Interval(low=low, high=high)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class CellStats:
+    """One (object, scene) cell of the table.
+
+    Attributes:
+        trials: finished trials (errors excluded).
+        successes: referee-judged successes.
+        errors: trials that crashed.
+        robot_reasons: the robot's own failure reasons among failed trials.
+        referee_reasons: the referee's reasons among failed trials.
+    """
+
+    trials: int
+    successes: int
+    errors: int
+    robot_reasons: Mapping[str, int]
+    referee_reasons: Mapping[str, int]
+
+
+def _referee_success(result: Mapping[str, Any]) -> bool:
+    referee = result.get("referee") or {}
+    return bool(referee.get("success"))
+
+
+def _robot_reason(result: Mapping[str, Any]) -> str | None:
+    failure = result.get("failure")
+    if result.get("status") == "success" or not failure:
+        return None
+    return str(failure.get("reason"))
+
+
+def _referee_reason(result: Mapping[str, Any]) -> str | None:
+    referee = result.get("referee") or {}
+    if referee.get("success"):
+        return None
+    return str(referee.get("reason") or "unknown")
+
+
+def summarise(
+    results: Iterable[Mapping[str, Any]],
+) -> dict[tuple[str, str], CellStats]:
+    """Aggregate results per (object, scene).
+
+    Args:
+        results: trial records from ``trials.jsonl``.
+
+    Returns:
+        Cell statistics keyed by ``(object, scene)``.
+    """
+    groups: dict[tuple[str, str], list[Mapping[str, Any]]] = defaultdict(list)
+    for result in results:
+        groups[(str(result["object"]), str(result["scene"]))].append(result)
+    cells: dict[tuple[str, str], CellStats] = {}
+    for key, group in groups.items():
+        done = [r for r in group if r.get("status") != "error"]
+        failed = [r for r in done if not _referee_success(r)]
+        cells[key] = CellStats(
+            trials=len(done),
+            successes=len(done) - len(failed),
+            errors=len(group) - len(done),
+            robot_reasons=Counter(
+                _robot_reason(r) or "reported success" for r in failed
+            ),
+            referee_reasons=Counter(_referee_reason(r) or "unknown" for r in failed),
+        )
+    return cells
+
+
+def _agreement(results: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
+    done = [r for r in results if r.get("status") != "error"]
+    outcome_agree = sum(
+        (r.get("status") == "success") == _referee_success(r) for r in done
+    )
+    both_failed = [
+        r for r in done if r.get("status") != "success" and not _referee_success(r)
+    ]
+    # The robot's reasons are finer than the referee's physical outcomes; compare
+    # the outcome each robot reason means (executive.trial.judge.outcome_class).
+    reason_agree = sum(
+        outcome_class(_robot_reason(r)) == _referee_reason(r) for r in both_failed
+    )
+    confusion: Counter[tuple[str, str]] = Counter(
+        (
+            _robot_reason(r) or "success",
+            _referee_reason(r) or "success",
+        )
+        for r in done
+    )
+    return {
+        "trials": len(done),
+        "outcome_agree": outcome_agree,
+        "both_failed": len(both_failed),
+        "reason_agree": reason_agree,
+        "confusion": confusion,
+    }
+
+
+def _fmt_interval(successes: int, trials: int) -> str:
+    interval = wilson_interval(successes, trials)
+    return f"[{interval.low:.2f}, {interval.high:.2f}]"
+
+
+def _fmt_reasons(reasons: Mapping[str, int]) -> str:
+    return ", ".join(f"{k} x{v}" for k, v in sorted(reasons.items())) or "-"
+
+
+def write_report(
+    out_dir: str | Path, spec: CampaignSpec | None = None, *, plots: bool = True
+) -> Path:
+    """Write ``report.md`` (and PNG plots) for a campaign directory.
+
+    Args:
+        out_dir: the campaign directory holding ``trials.jsonl``.
+        spec: the campaign (for the order of rows and the reference numbers);
+            without it the rows come from the results.
+        plots: also write ``success_heatmap.png`` and ``paths.png``.
+
+    Returns:
+        The path of ``report.md``.
+    """
+    out_dir = Path(out_dir)
+    results = read_results(out_dir / RESULTS_FILE)
+    cells = summarise(results)
+    objects = list(spec.objects) if spec else sorted({k[0] for k in cells})
+    scenes = list(spec.scenes) if spec else sorted({k[1] for k in cells})
+    reference = spec.reference if spec else {}
+    ref_label = spec.reference_label if spec else "reference"
+    ref_trials = spec.reference_trials if spec else 10
+    title = spec.name if spec else out_dir.name
+    empty = CellStats(
+        trials=0, successes=0, errors=0, robot_reasons={}, referee_reasons={}
+    )
+
+    lines = [f"# Campaign report: {title}", ""]
+    lines.append(
+        f"{len(results)} trial records; success is judged by the referee (ground "
+        "truth: the object is held after the retreat and the robot did not hit the "
+        "table hard), as in the paper."
+    )
+    lines.append("")
+    header = ["object"]
+    for scene in scenes:
+        header += [f"{scene} (ours)", f"{scene} ({ref_label})"]
+    lines.append("| " + " | ".join(header) + " |")
+    lines.append("|" + " --- |" * len(header))
+    totals = {s: [0, 0, 0] for s in scenes}  # ours successes, ours trials, ref
+    for obj in objects:
+        row = [obj]
+        for scene in scenes:
+            cell = cells.get((obj, scene), empty)
+            ref = reference.get(obj, {}).get(scene)
+            err = f" ({cell.errors} err)" if cell.errors else ""
+            row.append(f"{cell.successes} / {cell.trials}{err}")
+            row.append("-" if ref is None else f"{ref} / {ref_trials}")
+            totals[scene][0] += cell.successes
+            totals[scene][1] += cell.trials
+            totals[scene][2] += 0 if ref is None else ref
+        lines.append("| " + " | ".join(row) + " |")
+    total_row = ["**total**"]
+    for scene in scenes:
+        s, n, r = totals[scene]
+        total_row.append(f"**{s} / {n}** {_fmt_interval(s, n)}")
+        n_ref = ref_trials * sum(1 for o in objects if scene in reference.get(o, {}))
+        total_row.append(
+            f"**{r} / {n_ref}** {_fmt_interval(r, n_ref)}" if n_ref else "-"
+        )
+    lines.append("| " + " | ".join(total_row) + " |")
+    lines.append("")
+    lines.append("Brackets: Wilson 95% score intervals of the success rate.")
+    lines.append("")
+
+    lines.append("## Failure reasons per cell")
+    lines.append("")
+    lines.append("| object | scene | failed | robot's reasons | referee's reasons |")
+    lines.append("| --- | --- | --- | --- | --- |")
+    for obj in objects:
+        for scene in scenes:
+            cell = cells.get((obj, scene), empty)
+            failed = cell.trials - cell.successes
+            if failed == 0 and cell.errors == 0:
+                continue
+            lines.append(
+                f"| {obj} | {scene} | {failed} | {_fmt_reasons(cell.robot_reasons)} "
+                f"| {_fmt_reasons(cell.referee_reasons)} |"
+            )
+    lines.append("")
+
+    agree = _agreement(results)
+    lines.append("## Does the robot know when it failed?")
+    lines.append("")
+    n = agree["trials"]
+    if n:
+        lines.append(
+            f"- Outcome (robot's status vs referee's verdict) agreed in "
+            f"{agree['outcome_agree']} / {n} trials "
+            f"{_fmt_interval(agree['outcome_agree'], n)}."
+        )
+    if agree["both_failed"]:
+        lines.append(
+            f"- Where both say failure, the robot's reason meant the referee's outcome "
+            f"in {agree['reason_agree']} / {agree['both_failed']} trials (a failure "
+            "before the object was held, such as not_detected or missed_grasp, means "
+            "not_grasped)."
+        )
+    lines.append("")
+    lines.append("| robot says | referee says | trials |")
+    lines.append("| --- | --- | --- |")
+    for (robot, ref), count in sorted(agree["confusion"].items()):
+        lines.append(f"| {robot} | {ref} | {count} |")
+    lines.append("")
+
+    timed = [r for r in results if r.get("status") != "error" and r.get("wall_time_s")]
+    if timed:
+        sim = np.array([float(r.get("sim_time_s", 0.0)) for r in timed])
+        wall = np.array([float(r["wall_time_s"]) for r in timed])
+        travel = np.array([float(r.get("base_travel_m", 0.0)) for r in timed])
+        lines.append("## Time and motion")
+        lines.append("")
+        lines.append(
+            f"- Sim time per trial: mean {sim.mean():.1f} s (max {sim.max():.1f} s); "
+            f"wall time per trial in its worker: mean {wall.mean():.2f} s "
+            f"(max {wall.max():.2f} s): {sim.sum() / wall.sum():.1f}x faster than "
+            "real time."
+        )
+        whole_body = sum(
+            1
+            for r in timed
+            if float((r.get("paths") or {}).get("min_m_cap", 1.0)) < 1.0
+        )
+        lines.append(
+            f"- Base travel (alignment, whole-body motion, retreat): mean "
+            f"{travel.mean():.3f} m. Whole-body motion (m_cap < 1, the base joining "
+            f"the arm) happened in {whole_body} / {len(timed)} trials; the others "
+            "were reached by the arm alone after alignment."
+        )
+        lines.append("")
+
+    errors = [r for r in results if r.get("status") == "error"]
+    if errors:
+        lines.append("## Errors")
+        lines.append("")
+        for record in errors:
+            error = record.get("error") or {}
+            lines.append(
+                f"- `{record['trial_id']}`: {error.get('type')}: {error.get('message')}"
+            )
+        lines.append("")
+
+    if plots and results:
+        heatmap = _plot_heatmap(
+            out_dir,
+            cells=cells,
+            objects=objects,
+            scenes=scenes,
+            reference=reference,
+            ref_trials=ref_trials,
+        )
+        paths = _plot_paths(out_dir, results)
+        lines.append("## Plots")
+        lines.append("")
+        lines.append(f"![success heatmap]({heatmap.name})")
+        if paths is not None:
+            lines.append("")
+            lines.append(f"![planned vs executed]({paths.name})")
+        lines.append("")
+
+    report = out_dir / "report.md"
+    report.write_text("\n".join(lines), encoding="utf-8")
+    return report
+
+
+def _plot_heatmap(
+    out_dir: Path,
+    *,
+    cells: Mapping[tuple[str, str], CellStats],
+    objects: Sequence[str],
+    scenes: Sequence[str],
+    reference: Mapping[str, Mapping[str, int]],
+    ref_trials: int,
+) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    columns = [*scenes, *(f"{s}\n(ref)" for s in scenes)] if reference else list(scenes)
+    rates = np.full((len(objects), len(columns)), np.nan)
+    labels: list[list[str]] = [["" for _ in columns] for _ in objects]
+    for i, obj in enumerate(objects):
+        for j, scene in enumerate(scenes):
+            cell = cells.get((obj, scene))
+            if cell and cell.trials:
+                rates[i, j] = cell.successes / cell.trials
+                labels[i][j] = f"{cell.successes}/{cell.trials}"
+            if reference:
+                ref = reference.get(obj, {}).get(scene)
+                if ref is not None:
+                    rates[i, len(scenes) + j] = ref / ref_trials
+                    labels[i][len(scenes) + j] = f"{ref}/{ref_trials}"
+    fig, ax = plt.subplots(
+        figsize=(2.0 + 1.6 * len(columns), 0.9 + 0.35 * len(objects))
+    )
+    image = ax.imshow(rates, cmap="RdYlGn", vmin=0.0, vmax=1.0, aspect="auto")
+    ax.set_xticks(range(len(columns)), columns)
+    ax.set_yticks(range(len(objects)), objects)
+    for i in range(len(objects)):
+        for j in range(len(columns)):
+            ax.text(j, i, labels[i][j], ha="center", va="center", fontsize=8)
+    fig.colorbar(image, ax=ax, label="success rate")
+    ax.set_title("Grasp success per object and surface")
+    fig.tight_layout()
+    path = out_dir / "success_heatmap.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def _plot_paths(out_dir: Path, results: Sequence[Mapping[str, Any]]) -> Path | None:
+    """Planned vs executed grasp-point paths per axis (paper Fig. 6), one per scene."""
+    with_paths = [r for r in results if (r.get("paths") or {}).get("executed")]
+    if not with_paths:
+        return None
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    # One trial per scene, the first in file order: a readable figure, not a tangle.
+    chosen: dict[str, Mapping[str, Any]] = {}
+    for record in with_paths:
+        chosen.setdefault(str(record["scene"]), record)
+    fig, axes = plt.subplots(
+        len(chosen), 3, figsize=(12, 3.2 * len(chosen)), squeeze=False
+    )
+    for row, (_scene, record) in enumerate(sorted(chosen.items())):
+        paths = record["paths"]
+        t = np.asarray(paths.get("t") or range(len(paths["executed"])), dtype=float)
+        planned = np.asarray(paths.get("planned") or [], dtype=float)
+        executed = np.asarray(paths["executed"], dtype=float)
+        for axis, name in enumerate("xyz"):
+            ax = axes[row][axis]
+            if planned.size:
+                ax.plot(t[: len(planned)], planned[:, axis], "--", label="planned")
+            ax.plot(t[: len(executed)], executed[:, axis], label="executed")
+            ax.set_title(f"{record['trial_id']}: {name}")
+            ax.set_xlabel("time [s]")
+            ax.set_ylabel(f"{name} [m]")
+            ax.legend(fontsize=8)
+    fig.tight_layout()
+    path = out_dir / "paths.png"
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path

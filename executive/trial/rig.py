@@ -1,0 +1,81 @@
+"""``Rig``: one simulated room with the robot and everything that acts in it.
+
+A rig is built once per (scene, object) and reset per trial: building compiles
+the MuJoCo model and the Pinocchio model and opens renderers, which costs far more
+than a trial's reset. Campaign workers keep a few rigs (:func:`cached_rig`).
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from pathlib import Path
+
+from primitives import PrimitiveLibrary
+from skills.context import RobotHandles
+from world import HSR, HSRKinematics, Sim
+from world.perception import Perception
+from world.referee import Referee
+from world.wholebody.server import WholeBodyServer
+
+__all__ = ("Rig", "build_rig", "cached_rig")
+
+#: Rigs a process keeps (a campaign worker alternates few scenes and objects).
+_CACHED_RIGS = 4
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class Rig:
+    """A simulation with the robot, its controllers, perception and the referee.
+
+    Attributes:
+        sim: the simulation.
+        robot: what skills act through (never the referee).
+        referee: ground truth, for judging trials only.
+    """
+
+    sim: Sim
+    robot: RobotHandles
+    referee: Referee
+
+
+def build_rig(scene: str | Path, obj: str | Path) -> Rig:
+    """Build a rig for a scene and an object (names from ``configs/`` or paths).
+
+    Args:
+        scene: scene name or file.
+        obj: object id or file.
+
+    Returns:
+        The rig; call ``rig.sim.reset(seed)`` before each trial.
+
+    Raises:
+        world.errors.UnknownNameError: an unknown scene or object name.
+        common.ConfigError: a malformed file.
+    """
+    sim = Sim.load(scene, obj)
+    hsr = HSR(sim)
+    kinematics = HSRKinematics()
+    server = WholeBodyServer(sim, hsr, kinematics=kinematics)
+    robot = RobotHandles(
+        hsr=hsr,
+        server=server,
+        perception=Perception(),
+        library=PrimitiveLibrary.load(),
+        kinematics=kinematics,
+    )
+    return Rig(sim=sim, robot=robot, referee=Referee(sim))
+
+
+@functools.lru_cache(maxsize=_CACHED_RIGS)
+def cached_rig(scene: str, obj: str) -> Rig:
+    """A rig this process keeps for reuse across trials (same as :func:`build_rig`).
+
+    Args:
+        scene: scene name or file path, as a string (the cache key).
+        obj: object id or file path, as a string.
+
+    Returns:
+        The process's rig for that pair.
+    """
+    return build_rig(scene, obj)

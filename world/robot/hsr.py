@@ -1,0 +1,314 @@
+"""``HSR``: the robot-side interface, what a real HSR's drivers give a program.
+
+Sensing: joint states by name, base odometry, gripper opening, the wrist
+force-torque sensor, head RGB-D frames with intrinsics and camera pose, and contact
+forces (robot links against the environment, for a safety stop; each finger against
+anything that is not the robot). Commands: base velocity in the base frame, arm and
+head joint velocities or positions, head pan/tilt, gripper width or grip force.
+
+Nothing here reveals ground truth about objects: that is :class:`world.referee.Referee`.
+Constructing an ``HSR`` registers its drivers with the Sim (at the robot file's
+``driver_period_s``) and a reset hook that clears all commands.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import NDArray
+
+from world.robot.drivers import (
+    COMMANDABLE_JOINTS,
+    BaseDriver,
+    FollowingErrorLimit,
+    GripperDriver,
+    HSRDrivers,
+    JointDriver,
+)
+from world.robot.names import (
+    ARM_JOINTS,
+    BASE_JOINTS,
+    CAMERA_BODY,
+    CAMERA_NAME,
+    FT_FORCE_SENSOR,
+    FT_TORQUE_SENSOR,
+    GRIPPER_JOINT,
+    HEAD_JOINTS,
+)
+from world.robot.readings import (
+    BasePose,
+    FingerContactForces,
+    JointState,
+    RGBDFrame,
+    Wrench,
+)
+from world.robot.spec import RobotSpec
+
+if TYPE_CHECKING:
+    # Type-only: importing these at run time would close an import cycle
+    # (world.sim and the robot's spec import world.robot and world.wholebody).
+    from world.sim import Sim
+
+
+__all__ = ("HSR",)
+
+#: Joints whose state :meth:`HSR.joint_state` reports (base joints via base_pose).
+STATE_JOINTS: tuple[str, ...] = (*ARM_JOINTS, *HEAD_JOINTS, GRIPPER_JOINT)
+
+
+class HSR:
+    """The simulated HSR's drivers and sensors.
+
+    Args:
+        sim: the Sim the robot lives in (one ``HSR`` per Sim).
+    """
+
+    def __init__(self, sim: Sim) -> None:
+        self._sim = sim
+        self._robot: RobotSpec = sim.scene.robot
+        ix = sim.index
+        self._qpos = {j: ix.qpos_adr(j) for j in (*BASE_JOINTS, *STATE_JOINTS)}
+        self._qvel = {j: ix.qvel_adr(j) for j in (*BASE_JOINTS, *STATE_JOINTS)}
+        self._ft_force = ix.sensor_slice(FT_FORCE_SENSOR)
+        self._ft_torque = ix.sensor_slice(FT_TORQUE_SENSOR)
+        names = sim.scene.sensors
+        self._env_sensors = [
+            ix.sensor_slice(n)
+            for n in (names.robot_table, names.robot_floor, *names.robot_obstacles)
+        ]
+        self._left = ix.sensor_slice(names.left_finger_all)
+        self._right = ix.sensor_slice(names.right_finger_all)
+        self._between = ix.sensor_slice(names.finger_finger)
+        self._camera_body = ix.body_id(CAMERA_BODY)
+        cam = self._robot.camera
+        self._K = np.array(
+            [
+                [cam.focal_px, 0.0, 0.5 * (cam.width_px - 1)],
+                [0.0, cam.focal_px, 0.5 * (cam.height_px - 1)],
+                [0.0, 0.0, 1.0],
+            ]
+        )
+        self._drivers = HSRDrivers(
+            BaseDriver(sim, self._robot),
+            JointDriver(sim, self._robot),
+            GripperDriver(sim, self._robot),
+            FollowingErrorLimit(sim, self._robot),
+            self._robot.driver_period_s,
+        )
+        sim.add_controller(self._drivers)
+        sim.add_reset_hook(self._drivers.reset)
+
+    # ---------------------------------------------------------------- specs
+    @property
+    def spec(self) -> RobotSpec:
+        """The robot file: limits, gains, named configurations."""
+        return self._robot
+
+    @property
+    def commandable_joints(self) -> tuple[str, ...]:
+        """Joints that take joint commands (arm and head)."""
+        return COMMANDABLE_JOINTS
+
+    def joint_limits(self, joint: str) -> tuple[float, float]:
+        """Position limits of a joint [m or rad]."""
+        return self._sim.index.joint_range(joint)
+
+    def velocity_limit(self, joint: str) -> float:
+        """Commanded speed limit of a base, arm or head joint [m/s or rad/s]."""
+        return self._robot.servos[joint].max_velocity
+
+    def configuration(self, name: str) -> Mapping[str, float]:
+        """A named configuration of the robot file (``neutral``, ``go``, ...)."""
+        return self._robot.configuration(name)
+
+    # -------------------------------------------------------------- sensing
+    @property
+    def time_s(self) -> float:
+        """Sim time [s]."""
+        return self._sim.time_s
+
+    def joint_state(self, names: Sequence[str] = STATE_JOINTS) -> JointState:
+        """Positions and velocities of the named joints.
+
+        Raises:
+            KeyError: a name that is not an arm, head or gripper joint.
+        """
+        d = self._sim.data
+        return JointState(
+            time_s=self._sim.time_s,
+            positions={n: float(d.qpos[self._qpos[n]]) for n in names},
+            velocities={n: float(d.qvel[self._qvel[n]]) for n in names},
+        )
+
+    def joint_positions(self, names: Sequence[str] = ARM_JOINTS) -> NDArray[np.float64]:
+        """Positions of the named joints in the given order [m or rad], (n,)."""
+        d = self._sim.data
+        return np.array([d.qpos[self._qpos[n]] for n in names])
+
+    def joint_velocities(
+        self, names: Sequence[str] = ARM_JOINTS
+    ) -> NDArray[np.float64]:
+        """Velocities of the named joints in the given order [m/s or rad/s], (n,)."""
+        d = self._sim.data
+        return np.array([d.qvel[self._qvel[n]] for n in names])
+
+    def base_pose(self) -> BasePose:
+        """Odometry: base position and heading in the world frame."""
+        q = self._sim.data.qpos
+        x, y, t = (float(q[self._qpos[j]]) for j in BASE_JOINTS)
+        return BasePose(x_m=x, y_m=y, yaw_rad=t)
+
+    def base_velocity(self) -> NDArray[np.float64]:
+        """Measured base velocity (vx [m/s], vy [m/s], wz [rad/s]) in the base frame."""
+        d = self._sim.data
+        vx, vy, wz = (float(d.qvel[self._qvel[j]]) for j in BASE_JOINTS)
+        yaw = float(d.qpos[self._qpos[BASE_JOINTS[2]]])
+        c, s = math.cos(yaw), math.sin(yaw)
+        return np.array([c * vx + s * vy, -s * vx + c * vy, wz])
+
+    def gripper_width_m(self) -> float:
+        """Opening between the fingertips from the motor angle [m].
+
+        ``width = 2 * 0.070 * sin(q) + 2 * 0.002194`` (``hrh_gripper_distance``).
+        """
+        g = self._robot.gripper
+        q = float(self._sim.data.qpos[self._qpos[GRIPPER_JOINT]])
+        return 2.0 * g.proximal_length_m * math.sin(q) + 2.0 * g.tip_offset_m
+
+    def wrist_wrench(self) -> Wrench:
+        """The wrist force-torque sensor, in ``wrist_ft_sensor_frame``."""
+        s = self._sim.data.sensordata
+        return Wrench(
+            time_s=self._sim.time_s,
+            force_N=s[self._ft_force].copy(),
+            torque_Nm=s[self._ft_torque].copy(),
+        )
+
+    def environment_contact_force_N(self) -> float:
+        """Largest net contact force between robot links and the environment [N].
+
+        The environment is the table, the floor and any obstacle (not the object);
+        each is one contact sensor, and this is the largest of their magnitudes.
+        """
+        s = self._sim.data.sensordata
+        return max(float(np.linalg.norm(s[sl][1:4])) for sl in self._env_sensors)
+
+    def finger_contact_forces(self) -> FingerContactForces:
+        """Contact force on each finger from anything that is not the robot."""
+        s = self._sim.data.sensordata
+        left, right, between = s[self._left], s[self._right], s[self._between]
+        # A finger-finger contact is reported by both finger sensors, with opposite
+        # force signs in the two; remove it from each.
+        left_force = left[1:4] - between[1:4]
+        right_force = right[1:4] + between[1:4]
+        return FingerContactForces(
+            time_s=self._sim.time_s,
+            left_N=float(np.linalg.norm(left_force)),
+            right_N=float(np.linalg.norm(right_force)),
+            left_count=int(left[0] - between[0]),
+            right_count=int(right[0] - between[0]),
+        )
+
+    @property
+    def camera_intrinsics(self) -> NDArray[np.float64]:
+        """Head camera K (3, 3) [px]."""
+        return self._K.copy()
+
+    def camera_pose(self) -> NDArray[np.float64]:
+        """``T_world_camera`` of the head camera's optical frame, (4, 4)."""
+        d = self._sim.data
+        T = np.eye(4)
+        T[:3, :3] = d.xmat[self._camera_body].reshape(3, 3)
+        T[:3, 3] = d.xpos[self._camera_body]
+        return T
+
+    def rgbd(self) -> RGBDFrame:
+        """Capture one head RGB-D frame (renders the current state)."""
+        cam = self._robot.camera
+        rgb, depth = self._sim.renderers.render_rgbd(
+            self._sim.data, CAMERA_NAME, width=cam.width_px, height=cam.height_px
+        )
+        near, far = cam.depth_range_m
+        depth[(depth < near) | (depth > far)] = 0.0
+        return RGBDFrame(
+            time_s=self._sim.time_s,
+            rgb=rgb,
+            depth_m=depth,
+            K=self._K.copy(),
+            T_world_camera=self.camera_pose(),
+        )
+
+    # ------------------------------------------------------------- commands
+    def command_base_velocity(
+        self, vx_mps: float, vy_mps: float, wz_radps: float
+    ) -> None:
+        """Drive the base: velocity in the base frame (x forward, y left, yaw rate).
+
+        Clipped to the speed limits; the base follows within the acceleration
+        limits (``configs/robots/hsrb.yaml``, ``base``).
+        """
+        self._drivers.base.command(vx_mps, vy_mps, wz_radps)
+
+    def stop_base(self) -> None:
+        """Command zero base velocity (the base decelerates within its limits)."""
+        self._drivers.base.command(0.0, 0.0, 0.0)
+
+    def base_velocity_command(self) -> NDArray[np.float64]:
+        """The current (clipped) base velocity command (vx, vy, wz)."""
+        return self._drivers.base.target
+
+    def command_joint_velocities(self, velocities: Mapping[str, float]) -> None:
+        """Velocity commands for arm or head joints [m/s or rad/s], by name.
+
+        Each is clipped to the joint's speed limit; a joint reaching its position
+        limit stops there. Joints not named keep their previous command.
+        """
+        self._drivers.joints.command_velocities(velocities)
+
+    def command_joint_positions(self, positions: Mapping[str, float]) -> None:
+        """Position targets for arm or head joints [m or rad], by name.
+
+        Each joint moves towards its target at up to its speed limit and holds it.
+        """
+        self._drivers.joints.command_positions(positions)
+
+    def command_configuration(self, name: str) -> None:
+        """Move the arm (and head, if given) to a named configuration."""
+        self.command_joint_positions(
+            {k: v for k, v in self.configuration(name).items() if k != GRIPPER_JOINT}
+        )
+
+    def command_head(self, pan_rad: float, tilt_rad: float) -> None:
+        """Point the head (negative tilt looks down) [rad]."""
+        self.command_joint_positions(
+            {HEAD_JOINTS[0]: pan_rad, HEAD_JOINTS[1]: tilt_rad}
+        )
+
+    def hold(self) -> None:
+        """Stop now (a safety stop).
+
+        The base stops without its ramp and every base, arm and head servo holds
+        the position it has at this instant. The gripper keeps its command.
+        """
+        self._drivers.hold()
+
+    def open_gripper(self) -> None:
+        """Open the gripper fully."""
+        self.command_gripper_width(self._robot.gripper.proximal_length_m * 2.0 + 1.0)
+
+    def command_gripper_width(self, width_m: float) -> None:
+        """Move the fingertips to ``width_m`` apart [m] (within the motor limits)."""
+        self._drivers.gripper.command_width(width_m)
+
+    def grasp(self, effort_N: float | None = None) -> None:
+        """Close the gripper and hold a grip force per finger [N].
+
+        Args:
+            effort_N: grip force; default ``gripper.default_effort_N`` of the robot
+                file. The motor's torque limit bounds it.
+        """
+        effort = self._robot.gripper.default_effort_N if effort_N is None else effort_N
+        self._drivers.gripper.command_effort(effort)

@@ -1,0 +1,202 @@
+"""Goals, feedback and results of the whole-body action server.
+
+Like a ROS action: a client sends one of the goal values below, reads
+:class:`MotionFeedback` while it runs and gets a :class:`MotionResult` with a typed
+:class:`MotionOutcome` when it ends.
+"""
+
+from __future__ import annotations
+
+import enum
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from world.wholebody.motion import MotionSource
+
+__all__ = (
+    "ArmConfigurationGoal",
+    "BasePoseGoal",
+    "FollowMotionGoal",
+    "Goal",
+    "GoalState",
+    "MotionFeedback",
+    "MotionOutcome",
+    "MotionResult",
+)
+
+FloatArray = NDArray[np.float64]
+
+
+class MotionOutcome(enum.StrEnum):
+    """Why a goal ended."""
+
+    #: The goal was reached within its tolerance.
+    SUCCEEDED = "succeeded"
+    #: A robot link pressed on the environment harder than the safety threshold:
+    #: the robot stopped (a safety stop, as on the real robot).
+    COLLISION = "collision"
+    #: The goal did not finish within its sim-time budget.
+    TIMEOUT = "timeout"
+    #: The executed grasp point fell too far behind the planned one.
+    TRACKING_ERROR = "tracking_error"
+    #: A joint sat at its position limit while the goal still needed it to move.
+    JOINT_LIMIT = "joint_limit"
+    #: The goal is outside what the robot can reach (checked before moving, and
+    #: when progress stalls).
+    UNREACHABLE = "unreachable"
+    #: The client cancelled the goal, or a new goal replaced it.
+    PREEMPTED = "preempted"
+
+
+class GoalState(enum.StrEnum):
+    """Where a goal is in its life."""
+
+    IDLE = "idle"
+    ACTIVE = "active"
+    DONE = "done"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class FollowMotionGoal:
+    """Move the grasp point along a motion to a position in the world frame.
+
+    The motion is stepped in the base frame frozen at the goal's start (as the
+    original implementation froze its DMP rollout in the odometry frame): its start
+    is the grasp point there, its goal ``goal_world`` expressed there. The grasp
+    orientation is held at ``orientation_world`` as well as the 5-joint arm allows.
+
+    Attributes:
+        motion: the motion (any :class:`world.wholebody.motion.MotionSource`, e.g. a DMP
+            stepper); restarted by the server.
+        goal_world: target grasp-point position in the world frame, (3,) [m].
+        duration_s: nominal duration of the motion [s].
+        orientation_world: grasp orientation as a rotation matrix (3, 3) in the
+            world frame; ``None`` holds the orientation at the start.
+        tolerance_m: success when the grasp point is this close to the goal.
+        timeout_s: sim-time budget [s]; ``None`` means twice the duration plus the
+            server's settle time.
+        tracking_limit_m: abort when executed and planned positions differ by more.
+        use_base: allow the base to join when the arm nears singularity (eq. 3-5);
+            ``False`` keeps the base still (arm only).
+    """
+
+    motion: MotionSource
+    goal_world: FloatArray
+    duration_s: float
+    orientation_world: FloatArray | None = None
+    tolerance_m: float = 0.01
+    timeout_s: float | None = None
+    tracking_limit_m: float = 0.08
+    use_base: bool = True
+
+    def __post_init__(self) -> None:
+        """Validate shapes and ranges."""
+        goal = np.asarray(self.goal_world, dtype=np.float64).reshape(-1)
+        if goal.shape != (3,) or not np.all(np.isfinite(goal)):
+            raise ValueError(f"goal_world must be 3 finite numbers, got {goal}")
+        object.__setattr__(self, "goal_world", goal)
+        if self.orientation_world is not None:
+            rot = np.asarray(self.orientation_world, dtype=np.float64)
+            if rot.shape != (3, 3):
+                raise ValueError("orientation_world must be a (3, 3) rotation matrix")
+            object.__setattr__(self, "orientation_world", rot)
+        if self.duration_s <= 0.0 or self.tolerance_m <= 0.0:
+            raise ValueError("duration_s and tolerance_m must be positive")
+        if self.motion.n_dims != 3:
+            raise ValueError(
+                f"the motion steps {self.motion.n_dims} dimensions; the server "
+                "follows a 3-D position (use dmp.subset(('x', 'y', 'z')))"
+            )
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class ArmConfigurationGoal:
+    """Move the arm (and head, if named) to joint positions.
+
+    Attributes:
+        positions: joint name -> target [m or rad].
+        name: the configuration's name, for feedback and messages.
+        tolerance: success when every joint is this close [m or rad].
+        timeout_s: sim-time budget [s].
+    """
+
+    positions: Mapping[str, float]
+    name: str = "configuration"
+    tolerance: float = 0.01
+    timeout_s: float = 20.0
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class BasePoseGoal:
+    """Drive the base to a pose in the world (odometry) frame.
+
+    Attributes:
+        x_m, y_m: target position of ``base_link`` [m].
+        yaw_rad: target heading [rad].
+        tolerance_m: position tolerance [m].
+        tolerance_rad: heading tolerance [rad].
+        timeout_s: sim-time budget [s].
+    """
+
+    x_m: float
+    y_m: float
+    yaw_rad: float
+    tolerance_m: float = 0.01
+    tolerance_rad: float = 0.02
+    timeout_s: float = 30.0
+
+
+Goal = FollowMotionGoal | ArmConfigurationGoal | BasePoseGoal
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class MotionFeedback:
+    """One control step of the running goal, for logging.
+
+    Attributes:
+        time_s: sim time [s].
+        planned_world: planned grasp-point position (3,) [m] (the goal's target
+            for configuration and base goals).
+        executed_world: the grasp point's position (3,) [m].
+        m_cap: the arm's capability coefficient in [0, 1] (eq. 3).
+        sigma_min: smallest singular value of the arm's position Jacobian.
+        base_velocity: commanded base velocity (vx, vy, wz) in the base frame.
+        phase: the motion's phase (1 at the start, towards 0), or 0.
+    """
+
+    time_s: float
+    planned_world: FloatArray
+    executed_world: FloatArray
+    m_cap: float
+    sigma_min: float
+    base_velocity: FloatArray
+    phase: float
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class MotionResult:
+    """How a goal ended.
+
+    Attributes:
+        outcome: the typed reason.
+        message: the measured facts, one sentence.
+        time_s: sim time at the end [s].
+        error_m: final distance of the grasp point (or base) from the goal [m].
+        base_travel_m: distance the base travelled during the goal [m].
+        feedback: every feedback of the goal, in order.
+    """
+
+    outcome: MotionOutcome
+    message: str
+    time_s: float
+    error_m: float
+    base_travel_m: float
+    feedback: tuple[MotionFeedback, ...] = field(default=(), repr=False)
+
+    @property
+    def succeeded(self) -> bool:
+        """Whether the goal was reached."""
+        return self.outcome is MotionOutcome.SUCCEEDED

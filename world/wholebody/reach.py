@@ -1,0 +1,157 @@
+"""Is a grasp-point position reachable? An offline IK check before moving.
+
+The whole-body server asks this before it starts a goal, so an impossible goal
+ends at once with ``unreachable`` instead of driving the robot into a limit. The
+check iterates the same weighted damped least squares as the controller on the
+robot's own kinematic model (no simulation), over the arm joints and, when the
+base may join, the base's x and y (the base never rotates during a motion).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from world.robot.kinematics import HSRKinematics
+from world.robot.names import ARM_JOINTS, BASE_JOINTS, GRASP_SITE
+from world.rotations import rotation_error
+from world.wholebody.ik import DampingParams, wdls
+
+__all__ = ("ReachCheck", "ReachResult")
+
+FloatArray = NDArray[np.float64]
+
+#: Orientation rows weigh this much against position rows: the 5-joint arm cannot
+#: hold every orientation, and position is what must be reached.
+_ORIENTATION_WEIGHT = 0.1
+#: Iteration step as a fraction of the full correction (a damped Newton step).
+_STEP = 0.5
+#: Extra starting points when the search from the current configuration fails: the
+#: arm cannot pass from elbow-up (arm above the shoulder) to elbow-down (tipped
+#: past horizontal, for low tables) without crossing the stretched singularity,
+#: where the iteration stalls, so each branch gets a seed of its own.
+_SEEDS: tuple[dict[str, float], ...] = (
+    {"arm_lift_joint": 0.2, "arm_flex_joint": -0.3, "wrist_flex_joint": -1.27},
+    {"arm_lift_joint": 0.4, "arm_flex_joint": -2.2, "wrist_flex_joint": 0.63},
+)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class ReachResult:
+    """The outcome of a reachability check.
+
+    Attributes:
+        reachable: whether the position error fell below the tolerance.
+        error_m: the remaining position error [m].
+        positions: the joint positions found (arm, and base x/y when used).
+    """
+
+    reachable: bool
+    error_m: float
+    positions: Mapping[str, float]
+
+
+class ReachCheck:
+    """Iterative WDLS reachability on the robot's kinematic model.
+
+    Args:
+        kinematics: the robot's Pinocchio model.
+        limits: position limits (lower, upper) per arm joint [m or rad].
+        iterations: WDLS iterations at most.
+    """
+
+    def __init__(
+        self,
+        kinematics: HSRKinematics,
+        limits: Mapping[str, tuple[float, float]],
+        *,
+        iterations: int = 200,
+    ) -> None:
+        self._kin = kinematics
+        self._limits = dict(limits)
+        self._iterations = iterations
+        self._damping = DampingParams(lambda_max=0.05, epsilon=0.05)
+
+    def check(
+        self,
+        positions: Mapping[str, float],
+        goal_world: FloatArray,
+        *,
+        orientation_world: FloatArray | None,
+        use_base: bool,
+        tolerance_m: float,
+    ) -> ReachResult:
+        """Search for joint positions that put the grasp point at ``goal_world``.
+
+        Args:
+            positions: the current joint positions (base, arm, head, gripper).
+            goal_world: target grasp-point position (3,) [m].
+            orientation_world: grasp orientation to hold (3, 3), or ``None``.
+            use_base: let the base translate (x, y) too.
+            tolerance_m: success threshold on the position error [m].
+
+        Returns:
+            Whether it is reachable, the remaining error and the solution.
+        """
+        best: ReachResult | None = None
+        for seed in ({}, *_SEEDS):
+            result = self._search(
+                {**positions, **seed},
+                goal_world,
+                orientation_world=orientation_world,
+                use_base=use_base,
+                tolerance_m=tolerance_m,
+            )
+            if result.reachable:
+                return result
+            if best is None or result.error_m < best.error_m:
+                best = result
+        assert best is not None
+        return best
+
+    def _search(
+        self,
+        positions: Mapping[str, float],
+        goal_world: FloatArray,
+        *,
+        orientation_world: FloatArray | None,
+        use_base: bool,
+        tolerance_m: float,
+    ) -> ReachResult:
+        state = dict(positions)
+        joints: Sequence[str] = (
+            (*BASE_JOINTS[:2], *ARM_JOINTS) if use_base else tuple(ARM_JOINTS)
+        )
+        weights = np.array([1.0, 1.0, 1.0, *([_ORIENTATION_WEIGHT] * 3)])
+        error = np.inf
+        for _ in range(self._iterations):
+            q = self._kin.configuration(state)
+            T = self._kin.frame_pose(GRASP_SITE, q)
+            delta = np.asarray(goal_world) - T[:3, 3]
+            error = float(np.linalg.norm(delta))
+            if error < 0.5 * tolerance_m:
+                break
+            rot = np.zeros(3)
+            if orientation_world is not None:
+                rot = rotation_error(orientation_world, T[:3, :3])
+            jac = self._kin.frame_jacobian(GRASP_SITE, q, joints)
+            step = wdls(
+                jac,
+                np.concatenate([delta, rot]),
+                task_weights=weights,
+                damping=self._damping,
+            ).qd
+            for name, dq in zip(joints, step, strict=True):
+                value = state.get(name, 0.0) + _STEP * float(dq)
+                if name in self._limits:
+                    low, high = self._limits[name]
+                    value = min(high, max(low, value))
+                state[name] = value
+        return ReachResult(
+            reachable=error < tolerance_m,
+            error_m=error,
+            positions={n: state[n] for n in joints},
+        )
