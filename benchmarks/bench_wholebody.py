@@ -1,13 +1,13 @@
 """The whole-body server's control tick against mink on the same model.
 
-Lucy's tick (``world.wholebody.server``): Pinocchio kinematics of the grasp point
-(configuration, pose, 6x5 arm Jacobian), the SVD for sigma_min, the WDLS solve
-and the m_cap split with joint limits. Beside it, in the same process, mink
-(PyPI ``mink``, a QP-based differential IK on MuJoCo) solves the same step: a
-frame task on ``grasp_point`` (position cost 1, orientation cost 0.1, the same
-weighting) on the same ``hsrb.xml``, with every non-arm DOF frozen, one control
-period (10 ms), solver daqp. Both start from the same 200 configurations around the
-dining pregrasp with the same target 5 cm ahead.
+Lucy's tick (a follow-motion goal's step, ``world.wholebody.follow``): Pinocchio
+kinematics of the grasp point (configuration, pose, 6x5 arm Jacobian), the SVD for
+sigma_min, the WDLS solve and the m_cap split with joint limits. Beside it, in the
+same process, mink (PyPI ``mink``, a QP-based differential IK on MuJoCo) solves the
+same step: a frame task on ``grasp_point`` (position cost 1, orientation cost 0.1,
+the same weighting) on the same ``hsrb.xml``, with every non-arm DOF frozen, one
+control period (10 ms), solver daqp. Both start from the same 200 configurations
+around the dining pregrasp with the same target 5 cm ahead.
 
 Also timed: one full ``WholeBodyServer.update`` inside a running simulation (what a
 control tick costs the campaign).

@@ -97,8 +97,8 @@ def _arm_reach(server: WholeBodyServer, z: float) -> float:
     """Farthest distance ahead of the base the arm alone brings the grasp point."""
     reachable = 0.0
     for ahead in np.arange(0.40, 1.00, 0.01):
-        result = server._reach.check(  # the server's own check, arm only
-            server._positions(),
+        result = server.reach_check.check(  # the server's own check, arm only
+            server.positions(),
             np.array([-ahead, -0.078, z]),  # the robot faces -x, away from the table
             orientation_world=None,
             use_base=False,
@@ -269,7 +269,7 @@ def test_follows_a_learned_primitive(at_pregrasp) -> None:
 
 def test_jacobian_matches_finite_differences(rig) -> None:
     _sim, _hsr, server = rig
-    kin = server._kin
+    kin = server.kinematics
     rng = np.random.default_rng(7)
     joints = ("odom_x", "odom_y", "odom_t", *ARM, "head_pan_joint", "head_tilt_joint")
     FD_STEP = 1e-6
@@ -319,7 +319,7 @@ def test_cancel_stops_the_robot_within_0_2_s(rig) -> None:
 
 
 def test_one_pass_pose_and_jacobian_match_the_separate_ones(rig) -> None:
-    kin = rig[2]._kin
+    kin = rig[2].kinematics
     rng = np.random.default_rng(11)
     joints = ("odom_x", "odom_y", "odom_t", *ARM, "head_pan_joint", "head_tilt_joint")
     for _ in range(10):

@@ -2,7 +2,8 @@
 
 ``names`` (joints, frames, sensors of hsrb.xml), ``spec`` (the robot file), ``hsr``
 (:class:`HSR`: sensing and commands), ``drivers`` (servo set points at the driver
-rate), ``readings`` (frozen sensor values), ``kinematics`` (the Pinocchio model).
+rate), ``readings`` (frozen sensor values), ``kinematics`` (the Pinocchio model),
+``travel`` (:class:`BaseTravel`: distance the base drove, from odometry).
 """
 
 from world.robot.drivers import (
@@ -57,6 +58,9 @@ from world.robot.spec import (
     available_robots,
     load_robot_spec,
 )
+from world.robot.travel import (
+    BaseTravel,
+)
 
 __all__ = (
     "ARM_JOINTS",
@@ -84,6 +88,7 @@ __all__ = (
     "BaseDriver",
     "BaseLimitsSpec",
     "BasePose",
+    "BaseTravel",
     "CameraSpec",
     "FingerContactForces",
     "FollowingErrorLimit",

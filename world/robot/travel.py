@@ -1,0 +1,57 @@
+"""``BaseTravel``: how far the base has driven, summed from its odometry poses.
+
+The distance is the length of the polyline through the base positions it is
+given (x-y only: turning on the spot is no travel), so it depends on how often it
+is updated: once per control period or once per tick.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import NDArray
+
+from world.robot.readings import BasePose
+
+__all__ = ("BaseTravel",)
+
+
+class BaseTravel:
+    """Accumulates the x-y distance the base travels between resets.
+
+    Before the first :meth:`reset`, the first :meth:`update` only records where
+    the base is.
+    """
+
+    def __init__(self) -> None:
+        self._distance_m = 0.0
+        self._last_xy: NDArray[np.float64] | None = None
+
+    @property
+    def distance_m(self) -> float:
+        """Distance travelled since the last :meth:`reset` [m]."""
+        return self._distance_m
+
+    def reset(self, pose: BasePose) -> None:
+        """Start counting from zero at ``pose``.
+
+        Args:
+            pose: the base pose now, in the odometry frame.
+        """
+        self._distance_m = 0.0
+        self._last_xy = np.array([pose.x_m, pose.y_m])
+
+    def update(self, pose: BasePose) -> None:
+        """Add the straight-line distance from the last pose to ``pose``.
+
+        Args:
+            pose: the base pose now, in the odometry frame.
+        """
+        xy = np.array([pose.x_m, pose.y_m])
+        if self._last_xy is not None:
+            step = xy - self._last_xy
+            # Same value as np.linalg.norm (sqrt of the dot product) without its
+            # overhead of several microseconds per call on a 2-vector.
+            self._distance_m += math.sqrt(float(step @ step))
+        self._last_xy = xy

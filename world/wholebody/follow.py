@@ -1,0 +1,210 @@
+r"""``FollowMotionExecutor``: the grasp point along a motion (goal (a) of the paper).
+
+:meth:`~FollowMotionExecutor.start` refuses a goal the reach check cannot reach
+(``unreachable``, before moving), then starts the motion in the base frame frozen
+at the goal's start. Each control period :meth:`~FollowMotionExecutor.step`:
+
+1. reads the joint states and odometry through the robot interface and computes
+   the grasp point's pose and arm Jacobian with Pinocchio;
+2. steps the motion in the frozen frame and forms the desired velocity
+   :math:`v = \dot y_{plan} + K_p (y_{plan} - y)` (feed-forward plus feedback),
+   capped in speed;
+3. splits it, eqs. (3)-(5): :math:`m_{cap}` from :math:`\sigma_{\min}` of the arm's
+   position Jacobian, the arm takes :math:`m_{cap} v`, the base
+   :math:`(1 - m_{cap}) v` in x-y (z stays with the arm; the base never rotates);
+4. solves the arm's share with WDLS (:mod:`world.wholebody.ik`) on the 6-D task
+   (position and the held grasp orientation, weighted), within joint speed and
+   position limits;
+5. judges: tracking error, success, timeout, and stalls at a joint limit or at the
+   edge of the workspace (the server has already run the safety stop).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from world.robot.names import ARM_JOINTS, GRASP_SITE
+from world.rotations import rotation_error, rotation_z
+from world.wholebody._vector import norm
+from world.wholebody.context import ExecutorContext
+from world.wholebody.executor import Finish, GoalExecutor
+from world.wholebody.goals import FollowMotionGoal, MotionFeedback, MotionOutcome
+from world.wholebody.ik import capability, limit_joint_velocities, split_velocity
+from world.wholebody.stall import StallDetector
+
+__all__ = ("FollowMotionExecutor",)
+
+#: A joint within this of its limit counts as "at the limit" [m or rad].
+_AT_LIMIT = 0.01
+
+
+class FollowMotionExecutor(GoalExecutor[FollowMotionGoal]):
+    """Follows a :class:`FollowMotionGoal` with the arm and, near singularity, the base.
+
+    Args:
+        context: the robot, its model and the control settings.
+        goal: the motion, its goal and tolerances.
+        feedback: the goal's feedback history, to append to.
+    """
+
+    def __init__(
+        self,
+        context: ExecutorContext,
+        goal: FollowMotionGoal,
+        feedback: list[MotionFeedback],
+    ) -> None:
+        super().__init__(context, goal, feedback)
+        self._T_world_frame = np.eye(4)
+        self._R_desired = np.eye(3)
+        self._timeout_s = (
+            goal.timeout_s
+            if goal.timeout_s is not None
+            else 2.0 * goal.duration_s + context.params.settle_time_s
+        )
+        self._stall = StallDetector(
+            context.params.stall_window_s, context.params.stall_progress_m
+        )
+
+    def start(self, time_s: float) -> Finish | None:
+        """Check the goal is reachable, then start the motion in the base frame.
+
+        Args:
+            time_s: sim time the goal starts [s].
+
+        Returns:
+            ``unreachable`` when the reach check misses the goal, else ``None``.
+        """
+        goal, context = self._goal, self._context
+        self._t0 = time_s
+        positions = context.positions()
+        q = context.kinematics.configuration(positions)
+        T_wg = context.kinematics.frame_pose(GRASP_SITE, q)
+        self._R_desired = (
+            T_wg[:3, :3].copy()
+            if goal.orientation_world is None
+            else np.asarray(goal.orientation_world)
+        )
+        reach = context.reach.check(
+            positions,
+            goal.goal_world,
+            orientation_world=self._R_desired,
+            use_base=goal.use_base,
+            tolerance_m=goal.tolerance_m,
+        )
+        self._error = float(np.linalg.norm(goal.goal_world - T_wg[:3, 3]))
+        if not reach.reachable:
+            where = "with the base" if goal.use_base else "with the arm alone"
+            return Finish(
+                outcome=MotionOutcome.UNREACHABLE,
+                message=f"goal {np.round(goal.goal_world, 3).tolist()} is not "
+                f"reachable {where}: best IK solution misses it by "
+                f"{reach.error_m:.3f} m",
+                error_m=self._error,
+            )
+        pose = self._hsr.base_pose()
+        self._T_world_frame = pose.T_world_base
+        T_frame_world = np.linalg.inv(self._T_world_frame)
+        start = T_frame_world[:3, :3] @ T_wg[:3, 3] + T_frame_world[:3, 3]
+        target = T_frame_world[:3, :3] @ goal.goal_world + T_frame_world[:3, 3]
+        goal.motion.begin(start, target, goal.duration_s)
+        return None
+
+    def step(self, time_s: float) -> Finish | None:
+        """Step the motion, command arm and base, and judge the goal.
+
+        Args:
+            time_s: sim time [s].
+
+        Returns:
+            ``tracking_error``, ``succeeded``, ``timeout``, ``joint_limit`` or
+            ``unreachable`` (stalled) when the goal is over, else ``None``.
+        """
+        goal, context, p = self._goal, self._context, self._params
+        positions = context.positions()
+        T_wg, jac = context.grasp_point(positions)
+        executed = T_wg[:3, 3]
+        R_wf = self._T_world_frame[:3, :3]
+        t_wf = self._T_world_frame[:3, 3]
+        executed_frame = R_wf.T @ (executed - t_wf)
+        planned_frame, velocity_frame = goal.motion.step(self._period, executed_frame)
+        planned = R_wf @ planned_frame + t_wf
+        velocity = R_wf @ velocity_frame + p.position_gain * (planned - executed)
+        speed = norm(velocity)
+        if speed > p.max_hand_speed_mps:
+            velocity *= p.max_hand_speed_mps / speed
+        omega = p.orientation_gain * rotation_error(self._R_desired, T_wg[:3, :3])
+        omega_norm = norm(omega)
+        if omega_norm > p.max_rotation_speed_radps:
+            omega *= p.max_rotation_speed_radps / omega_norm
+        sigma_min = float(np.linalg.svd(jac[:3], compute_uv=False)[-1])
+        m_cap = (
+            capability(sigma_min, p.sigma_low, p.sigma_high) if goal.use_base else 1.0
+        )
+        v_arm, v_base = split_velocity(velocity, m_cap)
+        solution = context.solver.solve(jac, np.concatenate([v_arm, omega]))
+        q_arm = np.array([positions[j] for j in ARM_JOINTS])
+        qd = limit_joint_velocities(
+            solution.qd,
+            q_arm,
+            lower=context.lower,
+            upper=context.upper,
+            velocity_limit=context.velocity_limit,
+            dt_s=self._period,
+            margin=p.joint_limit_margin,
+        )
+        self._hsr.command_joint_velocities(
+            dict(zip(ARM_JOINTS, qd.tolist(), strict=True))
+        )
+        # The base never rotates; its share is a world-frame velocity in x-y.
+        yaw = self._hsr.base_pose().yaw_rad
+        v_base_frame = rotation_z(yaw).T @ v_base
+        self._hsr.command_base_velocity(
+            float(v_base_frame[0]), float(v_base_frame[1]), 0.0
+        )
+        self._feedback(
+            planned, executed, m_cap=m_cap, sigma_min=sigma_min, phase=goal.motion.phase
+        )
+
+        self._error = error = norm(goal.goal_world - executed)
+        lag = norm(planned - executed)
+        elapsed = time_s - self._t0
+        if lag > goal.tracking_limit_m:
+            return Finish(
+                outcome=MotionOutcome.TRACKING_ERROR,
+                message=f"executed grasp point {lag:.3f} m from the plan "
+                f"(limit {goal.tracking_limit_m:.3f} m)",
+                error_m=error,
+            )
+        if goal.motion.finished and error < goal.tolerance_m:
+            return Finish(
+                outcome=MotionOutcome.SUCCEEDED,
+                message=f"reached the goal within {error * 1000:.1f} mm",
+                error_m=error,
+            )
+        if elapsed > self._timeout_s:
+            return Finish(
+                outcome=MotionOutcome.TIMEOUT,
+                message=f"not at the goal after {elapsed:.1f} s (error {error:.3f} m)",
+                error_m=error,
+            )
+        if not (goal.motion.finished and self._stall.stalled(time_s, error)):
+            return None
+        at_limit = [
+            j
+            for j, value, want in zip(ARM_JOINTS, q_arm, solution.qd, strict=True)
+            if (value <= context.joint_limits[j][0] + _AT_LIMIT and want < 0.0)
+            or (value >= context.joint_limits[j][1] - _AT_LIMIT and want > 0.0)
+        ]
+        if at_limit:
+            return Finish(
+                outcome=MotionOutcome.JOINT_LIMIT,
+                message=f"stalled {error:.3f} m from the goal with "
+                f"{', '.join(at_limit)} at its limit",
+                error_m=error,
+            )
+        return Finish(
+            outcome=MotionOutcome.UNREACHABLE,
+            message=f"stalled {error:.3f} m from the goal "
+            f"(sigma_min {sigma_min:.3f}, m_cap {m_cap:.2f})",
+            error_m=error,
+        )
