@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from pathlib import Path
 
-__all__ = ("ConfigError", "InputError")
+__all__ = ("ConfigError", "InputError", "UnknownNameError")
 
 
 class InputError(Exception):
@@ -57,3 +57,48 @@ class InputError(Exception):
 
 class ConfigError(InputError):
     """A YAML or CSV file that does not match its schema."""
+
+
+class UnknownNameError(InputError):
+    """A name that does not exist: a scene, object, joint, skill, primitive, ...
+
+    ``world`` and ``primitives`` each derive their own (with their package base),
+    written once here.
+
+    Args:
+        kind: what was looked up ("scene", "object", "joint", "primitive", ...).
+        name: the name given.
+        available: every valid name of that kind.
+        source: the file that defines the valid names, or that named it, if any.
+        line: the line in ``source``, if known.
+        fix: what to do instead; a default names the kind.
+        ordered: keep ``available`` in the given order (dimensions of a
+            primitive); by default it is listed sorted.
+
+    Attributes:
+        kind, name, available: as given (``available`` sorted unless ``ordered``).
+    """
+
+    def __init__(
+        self,
+        kind: str,
+        name: str,
+        available: Iterable[str],
+        *,
+        source: str | Path | None = None,
+        line: int | None = None,
+        fix: str | None = None,
+        ordered: bool = False,
+    ) -> None:
+        self.kind = kind
+        self.name = name
+        self.available: tuple[str, ...] = (
+            tuple(available) if ordered else tuple(sorted(available))
+        )
+        super().__init__(
+            f"unknown {kind} {name!r}",
+            source=source,
+            line=line,
+            choices=self.available,
+            fix=fix or f"Use one of the listed {kind} names",
+        )

@@ -1,5 +1,11 @@
 """The ``lucy`` command: one parser, one subcommand module per verb.
 
+Start-up is kept fast: :func:`main` imports only the module of the subcommand it
+runs (the others appear in ``lucy --help`` with their one line from
+:data:`COMMANDS`), and each subcommand module imports the simulation stack inside
+its handler, so ``lucy --version`` and ``lucy --help`` load no simulation code
+(``python -m benchmarks startup`` measures it).
+
 Bad input anywhere below (a malformed file, a missing path, an unknown name) is an
 :class:`common.errors.InputError`; it is printed as one line and ends the process
 with exit code 2, without a traceback.
@@ -8,33 +14,66 @@ with exit code 2, without a traceback.
 from __future__ import annotations
 
 import argparse
+import importlib
 import sys
 from collections.abc import Sequence
-from types import ModuleType
 
 from common.errors import InputError
 from common.version import __version__
-from executive.commands import campaign, demo, doctor, primitive, run, tree, view
 
-__all__ = ("build_parser", "main")
+__all__ = ("COMMANDS", "build_parser", "main")
 
-#: Subcommand modules, in the order ``lucy --help`` lists them.
-_COMMANDS: tuple[ModuleType, ...] = (
-    doctor,
-    run,
-    campaign,
-    tree,
-    view,
-    primitive,
-    demo,
+#: Subcommands in the order ``lucy --help`` lists them: name, module, one line.
+COMMANDS: tuple[tuple[str, str, str], ...] = (
+    (
+        "doctor",
+        "executive.commands.doctor",
+        "check MuJoCo, Pinocchio and headless rendering on this machine",
+    ),
+    (
+        "run",
+        "executive.commands.run",
+        "run a task tree on a scene with an object and judge it",
+    ),
+    (
+        "campaign",
+        "executive.commands.campaign",
+        "run a campaign of trials (resumable) and write its report",
+    ),
+    (
+        "report",
+        "executive.commands.report",
+        "write the report of a campaign directory again",
+    ),
+    ("tree", "executive.commands.tree", "validate a task tree file and print it"),
+    (
+        "view",
+        "executive.commands.view",
+        "render a scene with an object: overview and head camera side by side",
+    ),
+    (
+        "primitive",
+        "executive.commands.primitive",
+        "learn, roll out and plot movement primitives (DMPs)",
+    ),
+    (
+        "demo",
+        "executive.commands.demo",
+        "record demonstrations by tracking an ArUco board with the head camera",
+    ),
 )
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """Build the argument parser with every subcommand.
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """Build the argument parser.
+
+    Args:
+        only: register just this subcommand in full (its module is imported);
+            the others get a placeholder with their one line of help. ``None``
+            registers every subcommand in full (for tests and docs).
 
     Returns:
-        The top-level parser; each subcommand sets ``func`` on the namespace.
+        The top-level parser; the registered subcommand sets ``func``.
     """
     parser = argparse.ArgumentParser(
         prog="lucy",
@@ -46,8 +85,11 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"lucy {__version__}")
     subparsers = parser.add_subparsers(title="commands", metavar="COMMAND")
     subparsers.required = True
-    for module in _COMMANDS:
-        module.register(subparsers)
+    for name, module, help in COMMANDS:
+        if only is None or name == only:
+            importlib.import_module(module).register(subparsers, help)
+        else:
+            subparsers.add_parser(name, help=help)
     return parser
 
 
@@ -60,8 +102,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     Returns:
         The exit code: 0 success, 1 a task or check that failed, 2 bad input.
     """
-    parser = build_parser()
-    args = parser.parse_args(argv)
+    args_in = list(sys.argv[1:] if argv is None else argv)
+    command = next((a for a in args_in if not a.startswith("-")), "")
+    known = {name for name, _, _ in COMMANDS}
+    parser = build_parser(only=command if command in known else "")
+    args = parser.parse_args(args_in)
     try:
         code: int = args.func(args)
     except InputError as exc:

@@ -386,6 +386,33 @@ class Runner:
             observer.on_finish(result)
         return result
 
+    def hold(self, duration_s: float) -> None:
+        """After :meth:`run`, let the simulation run on without ticking the tree.
+
+        The trial's hold check ("the object stays in the gripper") runs here, so
+        the runner stays the one owner of the step loop. The time is advanced in
+        tick periods (the last one shorter if needed), each checked for lockstep.
+
+        Args:
+            duration_s: sim time to run on [s]; a whole number of physics steps.
+
+        Raises:
+            RunnerError: the run has not happened yet, or the duration is negative.
+            LockstepError: the sim did not advance as asked.
+        """
+        if not self._ran:
+            raise RunnerError("hold() comes after run()")
+        if not duration_s >= 0.0:
+            raise RunnerError(f"hold duration must be >= 0 s, got {duration_s}")
+        period_s = self._settings.tick_period_s
+        end_s = self._sim.time_s + duration_s
+        while self._sim.time_s < end_s - _TIME_EPS_S:
+            step_s = min(period_s, end_s - self._sim.time_s)
+            expected_s = self._sim.time_s + step_s
+            self._sim.advance(step_s)
+            if abs(self._sim.time_s - expected_s) > _LOCKSTEP_TOL_S:
+                raise LockstepError(expected_s, self._sim.time_s)
+
     def _budget_failure(self, record: TickRecord, now_s: float) -> Failure:
         running = record.tip if record.tip is not None else node_path(self._root)
         # Preempt everything still running: each skill's terminate(INVALID)

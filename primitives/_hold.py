@@ -35,8 +35,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import expm
-from scipy.signal import lfilter
 
 __all__ = ("Discretisation", "discretise", "integrate")
 
@@ -94,6 +92,8 @@ def discretise(
     # A chain of integrators p3' = p2, p2' = p1, p1' = p0 makes column 2 + m of the
     # exponential hold the integral of e^{A (h - s)} B s^m / m!.
     augmented[2, 3] = augmented[3, 4] = augmented[4, 5] = 1.0
+    from scipy.linalg import expm  # scipy costs ~0.5 s to import: only when used
+
     exponential = expm(augmented * dt_s)
     moments = np.stack(
         [math.factorial(m) / dt_s**m * exponential[:2, 2 + m] for m in range(4)]
@@ -124,6 +124,8 @@ def integrate(
     Returns:
         ``(y, yd)`` at every sample, each of shape ``(n, n_dims)``.
     """
+    from scipy.signal import lfilter  # ~0.5 s to import: only when rolling out
+
     h = disc.dt_s
     g = disc.gains
     # Increment of the state over step k -> k+1: (n - 1, 2, n_dims).

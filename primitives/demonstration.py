@@ -19,14 +19,16 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.interpolate import BSpline, splrep
 
 from primitives.errors import DemonstrationError, InvalidArgumentError
 from primitives.trajectory import Trajectory
+
+if TYPE_CHECKING:
+    from scipy.interpolate import BSpline
 
 __all__ = (
     "ANGLE_DIMS",
@@ -388,6 +390,9 @@ def smooth_demonstration(
 
 def _spline(t: NDArray[np.float64], y: NDArray[np.float64], sigma: float) -> BSpline:
     """Quintic spline through ``y`` with residual ``n * sigma**2``."""
+    # Imported here: scipy.interpolate costs ~0.5 s, paid only when learning.
+    from scipy.interpolate import BSpline, splrep
+
     span = float(np.ptp(y))
     if sigma <= _NEGLIGIBLE_NOISE * span or span == 0.0:
         # A clean (or constant) signal, whose fifth differences are the motion's,

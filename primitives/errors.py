@@ -6,6 +6,7 @@ from collections.abc import Iterable
 from pathlib import Path
 
 from common.errors import ConfigError, InputError
+from common.errors import UnknownNameError as CommonUnknownNameError
 
 __all__ = (
     "DemonstrationError",
@@ -112,18 +113,11 @@ class LibraryError(PrimitiveError, ConfigError):
     """A primitive library file with a bad rule, reference or file."""
 
 
-class UnknownNameError(PrimitiveError, InputError):
+class UnknownNameError(PrimitiveError, CommonUnknownNameError):
     """A skill, primitive or dimension name that does not exist.
 
-    Args:
-        kind: what was looked up ("skill", "primitive", "dimension").
-        name: the name asked for.
-        available: the valid names.
-        source: the file that defines the valid names, if any.
-        line: the line in ``source``, if known.
-
-    Attributes:
-        kind, name, available: as given.
+    See :class:`common.errors.UnknownNameError` for the arguments; the default fix
+    also suggests adding the name to the file.
     """
 
     def __init__(
@@ -135,15 +129,14 @@ class UnknownNameError(PrimitiveError, InputError):
         source: str | Path | None = None,
         line: int | None = None,
     ) -> None:
-        self.kind = kind
-        self.name = name
-        self.available: tuple[str, ...] = tuple(available)
         super().__init__(
-            f"unknown {kind} {name!r}",
+            kind,
+            name,
+            available,
             source=source,
             line=line,
-            choices=self.available,
             fix=f"Use one of the listed {kind} names or add {name!r} to the file",
+            ordered=True,
         )
 
 

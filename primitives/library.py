@@ -12,12 +12,14 @@ choose among several primitives (by surface height, object size, ...)::
       grasp_coffee: {file: grasp_coffee.yaml}
     skills:
       grasp:
-        - {primitive: grasp_coffee, when: {surface_height_m: {max: 0.55}}}
+        - {primitive: grasp_coffee, when: {surface: low}}
         - {primitive: grasp_dining}
 
 A condition is a range ``{min: a, max: b}`` (``min <= value < max``; either bound
-may be left out) on a field of :class:`PrimitiveContext`. A rule testing a field
-that the context leaves unset does not hold.
+may be left out) on a number of :class:`PrimitiveContext`, or the surface class
+(``surface: low`` or ``high``: the robot file's ``low_surface_below_m`` decides,
+the one place that threshold is written). A rule testing a field that the context
+leaves unset does not hold.
 """
 
 from __future__ import annotations
@@ -27,7 +29,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from types import MappingProxyType
-from typing import Any
+from typing import Any, Literal
 
 from common.paths import configs_dir
 from common.yaml_spec import SPEC_CONFIG, line_of
@@ -58,20 +60,27 @@ class PrimitiveContext:
     """What a skill knows when it asks for a primitive; unset fields are ``None``.
 
     Attributes:
+        surface: the surface class, ``high`` or ``low``.
         surface_height_m: height of the table top above the floor [m].
         object_height_m: vertical extent of the object [m].
         object_size_m: largest extent of the object's bounding box [m].
     """
 
+    surface: SurfaceClass | None = None
     surface_height_m: float | None = None
     object_height_m: float | None = None
     object_size_m: float | None = None
 
 
+#: The surface classes (a categorical condition).
+SurfaceClass = Literal["high", "low"]
+
 #: The context fields a rule may test.
 CONTEXT_FIELDS: tuple[str, ...] = tuple(
     f.name for f in dataclasses.fields(PrimitiveContext)
 )
+#: The numeric ones (tested with ranges).
+_RANGE_FIELDS: tuple[str, ...] = tuple(f for f in CONTEXT_FIELDS if f != "surface")
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -84,6 +93,7 @@ class _RangeSpec:
 @dataclass(frozen=True, slots=True, kw_only=True)
 class _WhenSpec:
     __pydantic_config__ = SPEC_CONFIG
+    surface: SurfaceClass | None = None
     surface_height_m: _RangeSpec | None = None
     object_height_m: _RangeSpec | None = None
     object_size_m: _RangeSpec | None = None
@@ -120,15 +130,19 @@ class SelectionRule:
         primitive: the primitive's name.
         conditions: context field -> ``(min, max)``, ``min <= value < max``,
             ``None`` for an open bound.
+        surface: the surface class the rule asks for, or ``None``.
         line: the rule's line in the library file.
     """
 
     primitive: str
     conditions: Mapping[str, tuple[float | None, float | None]]
+    surface: SurfaceClass | None = None
     line: int | None = None
 
     def matches(self, context: PrimitiveContext) -> bool:
         """Whether every condition holds (an unset context field never holds)."""
+        if self.surface is not None and context.surface != self.surface:
+            return False
         for name, (low, high) in self.conditions.items():
             value = getattr(context, name)
             if value is None:
@@ -141,9 +155,9 @@ class SelectionRule:
 
     def describe(self) -> str:
         """A one-line description, e.g. ``grasp_coffee if surface_height_m < 0.55``."""
-        if not self.conditions:
+        if not self.conditions and self.surface is None:
             return f"{self.primitive} (always)"
-        parts = []
+        parts = [] if self.surface is None else [f"surface is {self.surface}"]
         for name, (low, high) in self.conditions.items():
             if low is not None and high is not None:
                 parts.append(f"{low} <= {name} < {high}")
@@ -270,7 +284,7 @@ class PrimitiveLibrary:
                 loc = ("skills", skill, index)
                 built.append(_build_rule(rule_spec, data, loc, path))
             for index, rule in enumerate(built[:-1]):
-                if not rule.conditions:
+                if not rule.conditions and rule.surface is None:
                     raise LibraryError(
                         f"skill {skill!r}: rule {index + 2} can never be chosen, rule "
                         f"{index + 1} has no `when` and always holds",
@@ -381,7 +395,7 @@ def _build_rule(
     line = line_of(data, loc)
     conditions: dict[str, tuple[float | None, float | None]] = {}
     if spec.when is not None:
-        for name in CONTEXT_FIELDS:
+        for name in _RANGE_FIELDS:
             bounds = getattr(spec.when, name)
             if bounds is None:
                 continue
@@ -405,7 +419,7 @@ def _build_rule(
                     fix="Swap or correct the bounds",
                 )
             conditions[name] = (bounds.min, bounds.max)
-        if not conditions:
+        if not conditions and spec.when.surface is None:
             raise LibraryError(
                 "`when` tests nothing",
                 source=path,
@@ -414,7 +428,10 @@ def _build_rule(
                 fix="Test a context field or drop `when`",
             )
     return SelectionRule(
-        primitive=spec.primitive, conditions=MappingProxyType(conditions), line=line
+        primitive=spec.primitive,
+        conditions=MappingProxyType(conditions),
+        surface=None if spec.when is None else spec.when.surface,
+        line=line,
     )
 
 

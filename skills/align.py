@@ -22,7 +22,7 @@ from common import SPEC_CONFIG
 from skills.keys import TARGET_POSE
 from skills.sequenced import SequencedSkill
 from skills.steps import GoalStep, Step
-from skills.surface import SurfaceChoice, surface_class
+from skills.surface import SurfaceChoice, target_surface
 from skills.target import Target
 from world.rotations import rotation_z
 from world.wholebody.goals import BasePoseGoal
@@ -36,7 +36,6 @@ class AlignParams:
 
     Attributes:
         surface: ``auto`` (from the detected table height), ``high`` or ``low``.
-        low_surface_below_m: surfaces lower than this are low [m].
         reach_high_m: working distance of the target ahead of the base centre on a
             high surface [m].
         reach_low_m: the same on a low surface [m] (the arm tips past horizontal
@@ -49,7 +48,6 @@ class AlignParams:
 
     __pydantic_config__ = SPEC_CONFIG
     surface: SurfaceChoice = "auto"
-    low_surface_below_m: float = 0.55
     reach_high_m: float = 0.60
     reach_low_m: float = 0.66
     lateral_offset_m: float = 0.078
@@ -76,7 +74,7 @@ class Align(SequencedSkill[AlignParams]):
         R = rotation_z(pose.yaw_rad)
         base_xy = np.array([pose.x_m, pose.y_m])
         in_base = R[:2, :2].T @ (target.position_world[:2] - base_xy)
-        cls = surface_class(p.surface, target.table_height_m, p.low_surface_below_m)
+        cls = target_surface(p.surface, target, self.robot.hsr.spec)
         reach = p.reach_low_m if cls == "low" else p.reach_high_m
         forward = float(in_base[0] - reach)
         if target.near_edge_world is not None:

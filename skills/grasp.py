@@ -27,14 +27,16 @@ from primitives.errors import UnknownNameError
 from skills.context import RobotHandles
 from skills.errors import SkillSetupError
 from skills.failure import FailureReason
+from skills.grip import grip_problem
+from skills.hand_motion import primitive_approach, straight_move
 from skills.keys import GRASP_WIDTH, TARGET_POSE
 from skills.primitive_choice import choose_motion, no_primitive_plan
 from skills.sequenced import SequencedSkill
 from skills.steps import CheckStep, GoalStep, Step, WaitStep
+from skills.surface import target_surface
 from skills.target import Target
 from world.rotations import rotation_z
 from world.wholebody.goals import FollowMotionGoal
-from world.wholebody.linear_motion import LinearMotion
 
 __all__ = ("SIDEWAYS_GRASP_IN_BASE", "Grasp", "GraspParams", "grasp_orientation")
 
@@ -125,7 +127,11 @@ class Grasp(SequencedSkill[GraspParams]):
         target = self.read("target", Target)
         hsr = self.robot.hsr
         motion = choose_motion(
-            self.robot.library, "grasp", self.params.primitive, target
+            self.robot.library,
+            "grasp",
+            self.params.primitive,
+            target,
+            target_surface("auto", target, self.robot.hsr.spec),
         )
         if isinstance(motion, str):
             return no_primitive_plan(motion)
@@ -139,13 +145,12 @@ class Grasp(SequencedSkill[GraspParams]):
         pre_point = grasp_point - p.approach_offset_m * approach_dir
 
         def approach_goal() -> FollowMotionGoal:
-            server = self.robot.server
-            here = server.grasp_point_world()
-            distance = float(np.linalg.norm(pre_point - here))
-            return FollowMotionGoal(
-                motion=motion,
-                goal_world=pre_point,
-                duration_s=max(p.min_approach_s, distance / p.approach_speed_mps),
+            return primitive_approach(
+                motion,
+                self.robot.server,
+                pre_point,
+                speed_mps=p.approach_speed_mps,
+                min_duration_s=p.min_approach_s,
                 orientation_world=orientation,
                 tolerance_m=p.tolerance_m,
                 use_base=p.use_base,
@@ -154,9 +159,8 @@ class Grasp(SequencedSkill[GraspParams]):
         def insert_goal() -> FollowMotionGoal:
             # Minimum-jerk peak speed is 1.875 x the mean speed.
             duration = max(1.0, 1.875 * p.approach_offset_m / p.insert_speed_mps)
-            return FollowMotionGoal(
-                motion=LinearMotion(),
-                goal_world=grasp_point,
+            return straight_move(
+                grasp_point,
                 duration_s=duration,
                 orientation_world=orientation,
                 tolerance_m=p.tolerance_m,
@@ -172,17 +176,12 @@ class Grasp(SequencedSkill[GraspParams]):
             return still
 
         def check_grip() -> str | None:
-            width = hsr.gripper_width_m()
-            forces = hsr.finger_contact_forces()
-            if width < p.min_width_m:
-                return f"gripper closed to {width * 1000:.1f} mm: nothing in it"
-            weakest = min(forces.left_N, forces.right_N)
-            if weakest < p.min_contact_N:
-                return (
-                    f"finger forces {forces.left_N:.2f} N / {forces.right_N:.2f} N "
-                    f"(need {p.min_contact_N:.2f} N on both) at {width * 1000:.1f} mm"
-                )
-            self.write("width", width)
+            problem = grip_problem(
+                hsr, min_width_m=p.min_width_m, min_contact_N=p.min_contact_N
+            )
+            if problem is not None:
+                return problem
+            self.write("width", hsr.gripper_width_m())
             return None
 
         return (

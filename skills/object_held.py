@@ -16,6 +16,7 @@ from common import SPEC_CONFIG
 from skills.conditions import Condition
 from skills.context import RobotHandles, SkillContext
 from skills.failure import FailureReason
+from skills.grip import grip_problem
 from skills.keys import GRASP_WIDTH
 
 __all__ = ("ObjectHeld", "ObjectHeldParams")
@@ -51,15 +52,12 @@ class ObjectHeld(Condition[ObjectHeldParams]):
     def _problem(self) -> str | None:
         p = self.params
         hsr = self._robot.hsr
+        problem = grip_problem(
+            hsr, min_width_m=p.min_width_m, min_contact_N=p.min_contact_N
+        )
+        if problem is not None:
+            return problem
         width = hsr.gripper_width_m()
-        forces = hsr.finger_contact_forces()
-        if width < p.min_width_m:
-            return f"gripper closed to {width * 1000:.1f} mm"
-        if min(forces.left_N, forces.right_N) < p.min_contact_N:
-            return (
-                f"finger contact forces {forces.left_N:.2f} N / {forces.right_N:.2f} N "
-                f"< {p.min_contact_N:.2f} N"
-            )
         if self.has("width"):
             settled = self.read("width", float)
             if settled - width > p.max_closing_m:

@@ -36,22 +36,23 @@ from skills.context import RobotHandles
 from skills.errors import SkillSetupError
 from skills.failure import FailureReason
 from skills.grasp import grasp_orientation
+from skills.grip import grip_problem
+from skills.hand_motion import primitive_approach, straight_move
 from skills.keys import PLACE_TARGET
 from skills.primitive_choice import choose_motion, no_primitive_plan
 from skills.sequenced import SequencedSkill
 from skills.steps import CheckStep, GoalStep, Step, WaitStep
+from skills.surface import target_surface
 from skills.target import Target
 from world import RGBDFrame
 from world.perception import (
     NotDetected,
-    Perception,
     Segmentation,
     head_angles_to_look_at,
     point_cloud,
 )
 from world.robot.names import BASE_JOINTS, HEAD_JOINTS
 from world.wholebody.goals import FollowMotionGoal
-from world.wholebody.linear_motion import LinearMotion
 
 __all__ = ("Place", "PlaceParams", "crop_to_place", "standing_problem")
 
@@ -240,7 +241,7 @@ class Place(SequencedSkill[PlaceParams]):
                 raise SkillSetupError(self.name, str(exc)) from exc
         shared = robot.perception
         params = shared.params
-        self._perception = Perception(
+        self._perception = shared.with_params(
             dataclasses.replace(
                 params,
                 correction="extent",
@@ -248,8 +249,7 @@ class Place(SequencedSkill[PlaceParams]):
                     params.plane,
                     min_fraction=max(params.plane.min_fraction, _MIN_SURFACE_FRACTION),
                 ),
-            ),
-            appearance=shared.appearance,
+            )
         )
 
     def plan(self) -> Sequence[Step]:
@@ -259,7 +259,11 @@ class Place(SequencedSkill[PlaceParams]):
         hsr = robot.hsr
         target = self.read("target", Target)
         motion = choose_motion(
-            self.robot.library, "place", self.params.primitive, target
+            self.robot.library,
+            "place",
+            self.params.primitive,
+            target,
+            target_surface("auto", target, self.robot.hsr.spec),
         )
         if isinstance(motion, str):
             return no_primitive_plan(motion)
@@ -270,19 +274,19 @@ class Place(SequencedSkill[PlaceParams]):
         back_dir = -orientation[:, 2]
 
         def approach() -> FollowMotionGoal:
-            distance = float(np.linalg.norm(above - robot.server.grasp_point_world()))
-            return FollowMotionGoal(
-                motion=motion,
-                goal_world=above,
-                duration_s=max(p.min_approach_s, distance / p.approach_speed_mps),
+            return primitive_approach(
+                motion,
+                robot.server,
+                above,
+                speed_mps=p.approach_speed_mps,
+                min_duration_s=p.min_approach_s,
                 orientation_world=orientation,
                 tolerance_m=p.tolerance_m,
             )
 
         def lower() -> FollowMotionGoal:
-            return FollowMotionGoal(
-                motion=LinearMotion(),
-                goal_world=release_point,
+            return straight_move(
+                release_point,
                 duration_s=p.lower_s,
                 orientation_world=orientation,
                 tolerance_m=p.tolerance_m,
@@ -290,25 +294,19 @@ class Place(SequencedSkill[PlaceParams]):
             )
 
         def still_held() -> str | None:
-            width = hsr.gripper_width_m()
-            forces = hsr.finger_contact_forces()
-            if width < p.min_width_m:
-                return f"gripper closed to {width * 1000:.1f} mm before release"
-            if min(forces.left_N, forces.right_N) < p.min_contact_N:
-                return (
-                    f"finger forces {forces.left_N:.2f} N / {forces.right_N:.2f} N "
-                    f"before release (need {p.min_contact_N:.2f} N on both)"
-                )
-            return None
+            problem = grip_problem(
+                hsr, min_width_m=p.min_width_m, min_contact_N=p.min_contact_N
+            )
+            return None if problem is None else f"before release: {problem}"
 
         def withdraw() -> FollowMotionGoal:
             here = robot.server.grasp_point_world()
-            return FollowMotionGoal(
-                motion=LinearMotion(),
-                goal_world=here + p.withdraw_m * back_dir,
+            return straight_move(
+                here + p.withdraw_m * back_dir,
                 duration_s=p.withdraw_s,
                 orientation_world=orientation,
                 tolerance_m=p.tolerance_m,
+                use_base=True,
             )
 
         def down_again() -> FollowMotionGoal:
@@ -316,9 +314,8 @@ class Place(SequencedSkill[PlaceParams]):
             # left higher hides the place from the head camera (measured: 15 cm
             # up and 20 cm back, it hid the noodle box entirely).
             here = robot.server.grasp_point_world()
-            return FollowMotionGoal(
-                motion=LinearMotion(),
-                goal_world=here - np.array([0.0, 0.0, p.release_height_m]),
+            return straight_move(
+                here - np.array([0.0, 0.0, p.release_height_m]),
                 duration_s=p.lower_s,
                 orientation_world=orientation,
                 tolerance_m=p.tolerance_m,

@@ -18,7 +18,7 @@ from skills.errors import SkillSetupError
 from skills.keys import TARGET_POSE
 from skills.sequenced import SequencedSkill
 from skills.steps import GoalStep, Step
-from skills.surface import SurfaceChoice, surface_class
+from skills.surface import SurfaceChoice, target_surface
 from skills.target import Target
 from world.errors import UnknownNameError
 from world.wholebody.goals import ArmConfigurationGoal
@@ -32,7 +32,6 @@ class PregraspParams:
 
     Attributes:
         surface: ``auto`` (from the detected table height), ``high`` or ``low``.
-        low_surface_below_m: surfaces lower than this are low [m].
         high: configuration for high surfaces (``configs/robots/hsrb.yaml``).
         low: configuration for low surfaces.
         high_via: a configuration passed through on the way to ``high``, or
@@ -45,7 +44,6 @@ class PregraspParams:
 
     __pydantic_config__ = SPEC_CONFIG
     surface: SurfaceChoice = "auto"
-    low_surface_below_m: float = 0.55
     high: str = "pregrasp_high"
     low: str = "pregrasp_low"
     high_via: str | None = None
@@ -76,7 +74,7 @@ class Pregrasp(SequencedSkill[PregraspParams]):
         """One configuration goal for the target's surface class."""
         target = self.read("target", Target)
         p = self.params
-        cls = surface_class(p.surface, target.table_height_m, p.low_surface_below_m)
+        cls = target_surface(p.surface, target, self.robot.hsr.spec)
         name, via = (p.low, p.low_via) if cls == "low" else (p.high, p.high_via)
         names = (name,) if via is None else (via, name)
         return tuple(GoalStep(f"to {n}", self._goal_for(n)) for n in names)

@@ -13,6 +13,7 @@ from primitives import PrimitiveContext, PrimitiveLibrary
 from primitives.errors import NoMatchingPrimitiveError
 from skills.failure import FailureReason
 from skills.steps import CheckStep, Step
+from skills.surface import SurfaceClass
 from skills.target import Target
 from world.wholebody.motion import MotionSource
 
@@ -23,7 +24,11 @@ _POSITION = ("x", "y", "z")
 
 
 def choose_motion(
-    library: PrimitiveLibrary, skill: str, primitive: str, target: Target
+    library: PrimitiveLibrary,
+    skill: str,
+    primitive: str,
+    target: Target,
+    surface: SurfaceClass,
 ) -> MotionSource | str:
     """The position stepper of the primitive for ``skill`` at ``target``.
 
@@ -32,6 +37,7 @@ def choose_motion(
         skill: the skill asking (``grasp``, ``place``).
         primitive: a primitive name, or ``auto`` to choose by context.
         target: what the skill acts on (its surface and size are the context).
+        surface: the target's surface class (:func:`skills.surface.target_surface`).
 
     Returns:
         A fresh stepper over x, y, z, or the library's message when no rule of the
@@ -49,6 +55,7 @@ def choose_motion(
             dmp = library.select(
                 skill,
                 PrimitiveContext(
+                    surface=surface,
                     surface_height_m=target.table_height_m,
                     object_height_m=float(size[2]),
                     object_size_m=float(np.max(size)),

@@ -17,12 +17,12 @@ import numpy as np
 from common import SPEC_CONFIG
 from skills.context import RobotHandles
 from skills.errors import SkillSetupError
+from skills.hand_motion import straight_move
 from skills.sequenced import SequencedSkill
 from skills.steps import GoalStep, Step
 from world.errors import UnknownNameError
 from world.rotations import rotation_z
 from world.wholebody.goals import ArmConfigurationGoal, BasePoseGoal, FollowMotionGoal
-from world.wholebody.linear_motion import LinearMotion
 
 __all__ = ("Retreat", "RetreatParams")
 
@@ -69,9 +69,8 @@ class Retreat(SequencedSkill[RetreatParams]):
 
             def lift() -> FollowMotionGoal:
                 here = robot.server.grasp_point_world()
-                return FollowMotionGoal(
-                    motion=LinearMotion(),
-                    goal_world=here + np.array([0.0, 0.0, p.lift_m]),
+                return straight_move(
+                    here + np.array([0.0, 0.0, p.lift_m]),
                     duration_s=p.lift_s,
                     use_base=False,
                     timeout_s=p.timeout_s,

@@ -2,9 +2,8 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable
-
 from common.errors import ConfigError, InputError
+from common.errors import UnknownNameError as CommonUnknownNameError
 
 __all__ = (
     "ControllerPeriodError",
@@ -24,35 +23,11 @@ class WorldError(Exception):
     """
 
 
-class UnknownNameError(WorldError, InputError):
+class UnknownNameError(WorldError, CommonUnknownNameError):
     """A scene, object, robot, joint, frame or configuration name that does not exist.
 
-    Args:
-        kind: what was looked up ("scene", "object", "joint", ...).
-        name: the name given.
-        available: every valid name of that kind.
-        fix: what to do instead; a default names the kind.
-
-    Attributes:
-        kind, name, available: as given.
+    See :class:`common.errors.UnknownNameError` for the arguments.
     """
-
-    def __init__(
-        self,
-        kind: str,
-        name: str,
-        available: Iterable[str],
-        *,
-        fix: str | None = None,
-    ) -> None:
-        self.kind = kind
-        self.name = name
-        self.available: tuple[str, ...] = tuple(sorted(available))
-        super().__init__(
-            f"unknown {kind} {name!r}",
-            choices=self.available,
-            fix=fix or f"Use one of the listed {kind} names",
-        )
 
 
 class WorldConfigError(WorldError, ConfigError):

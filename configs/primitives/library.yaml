@@ -25,14 +25,15 @@ primitives:
 
 skills:
   # The paper used one primitive per surface and a lower pregrasp for objects
-  # below 0.5 m; here the surface height picks the primitive.
+  # below 0.5 m; here the surface class picks the primitive (low: below the robot
+  # file's low_surface_below_m).
   grasp:
     - primitive: grasp_coffee
-      when: {surface_height_m: {max: 0.55}}
+      when: {surface: low}
     - primitive: grasp_dining
   # Placing reuses the grasp approaches: the hand reaches the place point the
   # way it reached the object (one primitive, two skills).
   place:
     - primitive: grasp_coffee
-      when: {surface_height_m: {max: 0.55}}
+      when: {surface: low}
     - primitive: grasp_dining

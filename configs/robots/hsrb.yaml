@@ -40,6 +40,12 @@ camera:                           # head Xtion in simulation [ROS2DOC, HSRB_DESC
   focal_px: 554.3827
   depth_range_m: [0.1, 9.2]       # clip near 0.1, point-cloud cutoff max 9.2
 
+# Surfaces lower than this are low: their own pregrasp, base reach and primitives
+# (skills/surface.py; the library's `surface: low` rules). The paper used a lower
+# pregrasp for objects below 0.5 m; 0.55 m sits between the coffee table (0.42 m)
+# and the dining table (0.74 m).
+low_surface_below_m: 0.55
+
 configurations:                   # [m] for arm_lift_joint, [rad] otherwise
   neutral: {arm_lift_joint: 0.0, arm_flex_joint: 0.0, arm_roll_joint: 0.0, wrist_flex_joint: -1.57, wrist_roll_joint: 0.0}   # [MOVEIT]
   go: {arm_lift_joint: 0.0, arm_flex_joint: 0.0, arm_roll_joint: -1.57, wrist_flex_joint: -1.57, wrist_roll_joint: 0.0}      # [MOVEIT]

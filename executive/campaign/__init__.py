@@ -1,21 +1,11 @@
 """Campaigns: many trials on a process pool or Ray, resumable results, reports.
 
-``campaign`` (campaign files, planning, running, results), ``worker`` (the trial
-function workers run), ``report`` (report.md with tables and plots).
+``spec`` (campaign files and the trials they plan), ``run`` (:func:`run_campaign`
+on a process pool or Ray), ``results`` (``trials.jsonl``, appended per trial),
+``worker`` (the trial function workers run), ``report`` (report.md with tables and
+plots).
 """
 
-from executive.campaign.campaign import (
-    Backend,
-    CampaignSpec,
-    CampaignSummary,
-    RrdPolicy,
-    TrialFn,
-    TrialSpec,
-    load_campaign,
-    plan_trials,
-    read_results,
-    run_campaign,
-)
 from executive.campaign.report import (
     CellStats,
     Interval,
@@ -23,22 +13,39 @@ from executive.campaign.report import (
     wilson_interval,
     write_report,
 )
-from executive.campaign.worker import (
-    run_campaign_trial,
+from executive.campaign.results import (
+    RESULTS_FILE,
+    ResultStore,
+    TrialResult,
+    read_results,
 )
+from executive.campaign.run import Backend, CampaignSummary, TrialFn, run_campaign
+from executive.campaign.spec import (
+    CampaignSpec,
+    RrdPolicy,
+    load_campaign,
+    plan_trials,
+    recording_path,
+    resolve_task,
+)
+from executive.campaign.worker import run_campaign_trial
 
 __all__ = (
+    "RESULTS_FILE",
     "Backend",
     "CampaignSpec",
     "CampaignSummary",
     "CellStats",
     "Interval",
+    "ResultStore",
     "RrdPolicy",
     "TrialFn",
-    "TrialSpec",
+    "TrialResult",
     "load_campaign",
     "plan_trials",
     "read_results",
+    "recording_path",
+    "resolve_task",
     "run_campaign",
     "run_campaign_trial",
     "summarise",

@@ -21,8 +21,10 @@ from typing import Any
 
 import numpy as np
 
-from executive.campaign.campaign import RESULTS_FILE, CampaignSpec, read_results
+from executive.campaign.results import RESULTS_FILE, TrialResult, read_results
+from executive.campaign.spec import CampaignSpec
 from executive.trial.judge import outcome_class
+from executive.trial.record import TrialError, TrialRecord
 
 __all__ = (
     "CellStats",
@@ -95,28 +97,11 @@ class CellStats:
     referee_reasons: Mapping[str, int]
 
 
-def _referee_success(result: Mapping[str, Any]) -> bool:
-    referee = result.get("referee") or {}
-    return bool(referee.get("success"))
+def _done(results: Iterable[TrialResult]) -> list[TrialRecord]:
+    return [r for r in results if isinstance(r, TrialRecord)]
 
 
-def _robot_reason(result: Mapping[str, Any]) -> str | None:
-    failure = result.get("failure")
-    if result.get("status") == "success" or not failure:
-        return None
-    return str(failure.get("reason"))
-
-
-def _referee_reason(result: Mapping[str, Any]) -> str | None:
-    referee = result.get("referee") or {}
-    if referee.get("success"):
-        return None
-    return str(referee.get("reason") or "unknown")
-
-
-def summarise(
-    results: Iterable[Mapping[str, Any]],
-) -> dict[tuple[str, str], CellStats]:
+def summarise(results: Iterable[TrialResult]) -> dict[tuple[str, str], CellStats]:
     """Aggregate results per (object, scene).
 
     Args:
@@ -125,44 +110,34 @@ def summarise(
     Returns:
         Cell statistics keyed by ``(object, scene)``.
     """
-    groups: dict[tuple[str, str], list[Mapping[str, Any]]] = defaultdict(list)
+    groups: dict[tuple[str, str], list[TrialResult]] = defaultdict(list)
     for result in results:
-        groups[(str(result["object"]), str(result["scene"]))].append(result)
+        groups[(result.object, result.scene)].append(result)
     cells: dict[tuple[str, str], CellStats] = {}
     for key, group in groups.items():
-        done = [r for r in group if r.get("status") != "error"]
-        failed = [r for r in done if not _referee_success(r)]
+        done = _done(group)
+        failed = [r for r in done if not r.referee.success]
         cells[key] = CellStats(
             trials=len(done),
             successes=len(done) - len(failed),
             errors=len(group) - len(done),
-            robot_reasons=Counter(
-                _robot_reason(r) or "reported success" for r in failed
-            ),
-            referee_reasons=Counter(_referee_reason(r) or "unknown" for r in failed),
+            robot_reasons=Counter(r.robot_reason or "reported success" for r in failed),
+            referee_reasons=Counter(r.referee_reason or "unknown" for r in failed),
         )
     return cells
 
 
-def _agreement(results: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
-    done = [r for r in results if r.get("status") != "error"]
-    outcome_agree = sum(
-        (r.get("status") == "success") == _referee_success(r) for r in done
-    )
-    both_failed = [
-        r for r in done if r.get("status") != "success" and not _referee_success(r)
-    ]
+def _agreement(results: Sequence[TrialResult]) -> dict[str, Any]:
+    done = _done(results)
+    outcome_agree = sum(r.succeeded == r.referee.success for r in done)
+    both_failed = [r for r in done if not r.succeeded and not r.referee.success]
     # The robot's reasons are finer than the referee's physical outcomes; compare
     # the outcome each robot reason means (executive.trial.judge.outcome_class).
     reason_agree = sum(
-        outcome_class(_robot_reason(r)) == _referee_reason(r) for r in both_failed
+        outcome_class(r.robot_reason) == r.referee_reason for r in both_failed
     )
     confusion: Counter[tuple[str, str]] = Counter(
-        (
-            _robot_reason(r) or "success",
-            _referee_reason(r) or "success",
-        )
-        for r in done
+        (r.robot_reason or "success", r.referee_reason or "success") for r in done
     )
     return {
         "trials": len(done),
@@ -287,11 +262,11 @@ def write_report(
         lines.append(f"| {robot} | {ref} | {count} |")
     lines.append("")
 
-    timed = [r for r in results if r.get("status") != "error" and r.get("wall_time_s")]
+    timed = [r for r in _done(results) if r.wall_time_s > 0.0]
     if timed:
-        sim = np.array([float(r.get("sim_time_s", 0.0)) for r in timed])
-        wall = np.array([float(r["wall_time_s"]) for r in timed])
-        travel = np.array([float(r.get("base_travel_m", 0.0)) for r in timed])
+        sim = np.array([r.sim_time_s for r in timed])
+        wall = np.array([r.wall_time_s for r in timed])
+        travel = np.array([r.base_travel_m for r in timed])
         lines.append("## Time and motion")
         lines.append("")
         lines.append(
@@ -300,11 +275,7 @@ def write_report(
             f"(max {wall.max():.2f} s): {sim.sum() / wall.sum():.1f}x faster than "
             "real time."
         )
-        whole_body = sum(
-            1
-            for r in timed
-            if float((r.get("paths") or {}).get("min_m_cap", 1.0)) < 1.0
-        )
+        whole_body = sum(1 for r in timed if r.paths.min_m_cap < 1.0)
         lines.append(
             f"- Base travel (alignment, whole-body motion, retreat): mean "
             f"{travel.mean():.3f} m. Whole-body motion (m_cap < 1, the base joining "
@@ -313,15 +284,12 @@ def write_report(
         )
         lines.append("")
 
-    errors = [r for r in results if r.get("status") == "error"]
+    errors = [r for r in results if isinstance(r, TrialError)]
     if errors:
         lines.append("## Errors")
         lines.append("")
-        for record in errors:
-            error = record.get("error") or {}
-            lines.append(
-                f"- `{record['trial_id']}`: {error.get('type')}: {error.get('message')}"
-            )
+        for error in errors:
+            lines.append(f"- `{error.trial_id}`: {error.error_type}: {error.message}")
         lines.append("")
 
     if plots and results:
@@ -393,9 +361,9 @@ def _plot_heatmap(
     return path
 
 
-def _plot_paths(out_dir: Path, results: Sequence[Mapping[str, Any]]) -> Path | None:
+def _plot_paths(out_dir: Path, results: Sequence[TrialResult]) -> Path | None:
     """Planned vs executed grasp-point paths per axis (paper Fig. 6), one per scene."""
-    with_paths = [r for r in results if (r.get("paths") or {}).get("executed")]
+    with_paths = [r for r in _done(results) if r.paths.executed]
     if not with_paths:
         return None
     import matplotlib
@@ -404,23 +372,23 @@ def _plot_paths(out_dir: Path, results: Sequence[Mapping[str, Any]]) -> Path | N
     import matplotlib.pyplot as plt
 
     # One trial per scene, the first in file order: a readable figure, not a tangle.
-    chosen: dict[str, Mapping[str, Any]] = {}
+    chosen: dict[str, TrialRecord] = {}
     for record in with_paths:
-        chosen.setdefault(str(record["scene"]), record)
+        chosen.setdefault(record.scene, record)
     fig, axes = plt.subplots(
         len(chosen), 3, figsize=(12, 3.2 * len(chosen)), squeeze=False
     )
     for row, (_scene, record) in enumerate(sorted(chosen.items())):
-        paths = record["paths"]
-        t = np.asarray(paths.get("t") or range(len(paths["executed"])), dtype=float)
-        planned = np.asarray(paths.get("planned") or [], dtype=float)
-        executed = np.asarray(paths["executed"], dtype=float)
+        paths = record.paths
+        t = np.asarray(paths.t or range(len(paths.executed)), dtype=float)
+        planned = np.asarray(paths.planned, dtype=float)
+        executed = np.asarray(paths.executed, dtype=float)
         for axis, name in enumerate("xyz"):
             ax = axes[row][axis]
             if planned.size:
                 ax.plot(t[: len(planned)], planned[:, axis], "--", label="planned")
             ax.plot(t[: len(executed)], executed[:, axis], label="executed")
-            ax.set_title(f"{record['trial_id']}: {name}")
+            ax.set_title(f"{record.trial_id}: {name}")
             ax.set_xlabel("time [s]")
             ax.set_ylabel(f"{name} [m]")
             ax.legend(fontsize=8)

@@ -1,4 +1,4 @@
-"""``lucy campaign`` and ``lucy report``: many trials, then the Table-1 report."""
+"""``lucy campaign``: many trials, resumable, then the Table-1 report."""
 
 from __future__ import annotations
 
@@ -7,22 +7,22 @@ import os
 from pathlib import Path
 
 from common.errors import InputError
-from executive.campaign.campaign import load_campaign, plan_trials, run_campaign
-from executive.campaign.report import write_report
-from executive.campaign.worker import run_campaign_trial
 
 __all__ = ("register",)
 
 
-def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    """Add the ``campaign`` and ``report`` subcommands.
+def register(
+    subparsers: argparse._SubParsersAction[argparse.ArgumentParser], help: str
+) -> None:
+    """Add the ``campaign`` subcommand.
 
     Args:
         subparsers: the ``lucy`` subparser collection.
+        help: its one line in ``lucy --help`` (from :mod:`executive.cli`).
     """
     parser = subparsers.add_parser(
         "campaign",
-        help="run a campaign of trials (resumable) and write its report",
+        help=help,
         description=(
             "Run every trial of a campaign file not yet in DIR/trials.jsonl, on a "
             "local process pool or on Ray, appending each result as it finishes; "
@@ -58,19 +58,19 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.set_defaults(func=_run)
 
-    report = subparsers.add_parser(
-        "report",
-        help="write the report of a campaign directory again",
-        description="Write DIR/report.md and its plots from DIR/trials.jsonl.",
-    )
-    report.add_argument("dir", type=Path, help="the campaign's output directory")
-    report.add_argument(
-        "--campaign", type=Path, help="the campaign file (rows, reference numbers)"
-    )
-    report.set_defaults(func=_report)
-
 
 def _run(args: argparse.Namespace) -> int:
+    # Imported here: `lucy --help` and the other subcommands start without them.
+    import functools
+
+    from executive.campaign import (
+        load_campaign,
+        plan_trials,
+        run_campaign,
+        run_campaign_trial,
+        write_report,
+    )
+
     spec = load_campaign(args.file)
     if args.address is not None and args.backend != "ray":
         raise InputError("--address needs --backend ray")
@@ -82,7 +82,7 @@ def _run(args: argparse.Namespace) -> int:
     summary = run_campaign(
         trials,
         args.out,
-        trial_fn=run_campaign_trial,
+        trial_fn=functools.partial(run_campaign_trial, keep_rrd=args.rrd),
         workers=args.workers,
         backend=args.backend,
         address=args.address,
@@ -98,13 +98,3 @@ def _run(args: argparse.Namespace) -> int:
     print(f"results: {summary.results_path}")
     print(f"report: {report}")
     return 1 if summary.errors else 0
-
-
-def _report(args: argparse.Namespace) -> int:
-    if not (args.dir / "trials.jsonl").exists():
-        raise InputError(
-            f"{args.dir} has no trials.jsonl", fix="Give a campaign's --out directory"
-        )
-    spec = load_campaign(args.campaign) if args.campaign is not None else None
-    print(f"report: {write_report(args.dir, spec)}")
-    return 0

@@ -6,21 +6,22 @@ import argparse
 from pathlib import Path
 
 from common.paths import REPO_ROOT
-from world.demonstrator.recorder import record_demonstration, write_demonstration_csv
-from world.demonstrator.spec import load_demo_spec
 
 __all__ = ("register",)
 
 
-def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+def register(
+    subparsers: argparse._SubParsersAction[argparse.ArgumentParser], help: str
+) -> None:
     """Add the ``demo`` subcommand and its ``record`` verb.
 
     Args:
         subparsers: the ``lucy`` subparser collection.
+        help: its one line in ``lucy --help`` (from :mod:`executive.cli`).
     """
     parser = subparsers.add_parser(
         "demo",
-        help="record demonstrations by tracking an ArUco board with the head camera",
+        help=help,
         description=(
             "Demonstrations by observation (paper section 3.3): a demonstrator moves "
             "an ArUco board along a path in front of the robot's head camera; the "
@@ -55,6 +56,13 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 
 def _record(args: argparse.Namespace) -> int:
+    # Imported here: `lucy --help` and the other subcommands start without them.
+    from world.demonstrator import (
+        load_demo_spec,
+        record_demonstration,
+        write_demonstration_csv,
+    )
+
     spec = load_demo_spec(args.spec)
     recording = record_demonstration(spec)
     source = _portable(args.spec)

@@ -4,26 +4,30 @@ from __future__ import annotations
 
 import argparse
 
-from world.environment import check_environment
-
 __all__ = ("register",)
 
 
-def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+def register(
+    subparsers: argparse._SubParsersAction[argparse.ArgumentParser], help: str
+) -> None:
     """Add the ``doctor`` subcommand.
 
     Args:
         subparsers: the ``lucy`` subparser collection.
+        help: its one line in ``lucy --help`` (from :mod:`executive.cli`).
     """
     parser = subparsers.add_parser(
         "doctor",
-        help="check MuJoCo, Pinocchio and headless rendering on this machine",
+        help=help,
         description="Print library versions and render one frame offscreen.",
     )
     parser.set_defaults(func=_run)
 
 
 def _run(args: argparse.Namespace) -> int:
+    # Imported here: `lucy --help` and the other subcommands start without it.
+    from world.environment import check_environment
+
     report = check_environment()
     print(f"mujoco     {report.mujoco_version}")
     print(f"pinocchio  {report.pinocchio_version}")

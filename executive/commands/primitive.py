@@ -31,15 +31,18 @@ from primitives import (
 __all__ = ("register",)
 
 
-def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+def register(
+    subparsers: argparse._SubParsersAction[argparse.ArgumentParser], help: str
+) -> None:
     """Add the ``primitive`` subcommand and its ``learn``, ``rollout``, ``plot``.
 
     Args:
         subparsers: the ``lucy`` subparser collection.
+        help: its one line in ``lucy --help`` (from :mod:`executive.cli`).
     """
     parser = subparsers.add_parser(
         "primitive",
-        help="learn, roll out and plot movement primitives (DMPs)",
+        help=help,
         description=(
             "Movement primitives: learn a DMP from demonstration CSV files "
             "(header t,x,y,z,roll,pitch,yaw), compute its motion, plot it. "

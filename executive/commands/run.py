@@ -5,29 +5,28 @@ from __future__ import annotations
 import argparse
 import json
 from pathlib import Path
-
-import cv2
+from typing import TYPE_CHECKING
 
 from common.errors import InputError
-from executive.commands.tree import parse_arg
-from executive.trees.loader import load_tree
-from executive.trees.registry import default_registry
-from executive.trial.rig import build_rig
-from executive.trial.run import Faults, TrialRequest, run_trial
-from world.views import trial_views
+
+if TYPE_CHECKING:
+    from executive.trial.record import TrialRecord
 
 __all__ = ("register",)
 
 
-def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+def register(
+    subparsers: argparse._SubParsersAction[argparse.ArgumentParser], help: str
+) -> None:
     """Add the ``run`` subcommand.
 
     Args:
         subparsers: the ``lucy`` subparser collection.
+        help: its one line in ``lucy --help`` (from :mod:`executive.cli`).
     """
     parser = subparsers.add_parser(
         "run",
-        help="run a task tree on a scene with an object and judge it",
+        help=help,
         description=(
             "Reset the scene with the seed, tick the task tree in lockstep with the "
             "simulation until it succeeds or fails, then let the referee judge the "
@@ -90,6 +89,20 @@ def _check_writable(path: Path | None, flag: str) -> None:
 
 
 def _run(args: argparse.Namespace) -> int:
+    # The simulation stack is imported here, not at the top: `lucy --help` and the
+    # other subcommands start without it.
+    import cv2
+
+    from executive.commands.tree import parse_arg
+    from executive.trial import (
+        Faults,
+        TrialRequest,
+        build_rig,
+        load_trial_tree,
+        run_trial,
+    )
+    from world.views import trial_views
+
     for path, flag in ((args.rrd, "--rrd"), (args.json, "--json"), (args.png, "--png")):
         _check_writable(path, flag)
     if args.budget <= 0 or args.tick_rate <= 0:
@@ -99,17 +112,18 @@ def _run(args: argparse.Namespace) -> int:
         scene=args.scene,
         object=args.object,
         seed=args.seed,
-        args=dict(parse_arg(a) for a in args.arg),
+        args=TrialRequest.pairs(dict(parse_arg(a) for a in args.arg)),
         budget_s=args.budget,
         tick_rate_hz=args.tick_rate,
         rrd=args.rrd,
         faults=Faults(pose_offset_m=args.pose_offset, empty_table=args.empty_table),
     )
-    # Bad input fails before the (slower) simulation is built.
-    load_tree(request.task, registry=default_registry(), args=request.args)
-    rig = build_rig(args.scene, args.object)
+    # The tree is read once, and bad input fails before the (slower) simulation
+    # is built; the rig is built for the scene and object the request names.
+    tree = load_trial_tree(request)
+    rig = build_rig(request.scene, request.object)
     try:
-        record = run_trial(request, rig)
+        record = run_trial(request, tree=tree, rig=rig)
         if args.png is not None:
             image = trial_views(rig.sim)
             if not cv2.imwrite(str(args.png), cv2.cvtColor(image, cv2.COLOR_RGB2BGR)):
@@ -117,29 +131,27 @@ def _run(args: argparse.Namespace) -> int:
     finally:
         rig.sim.close()
     if args.json is not None:
-        args.json.write_text(json.dumps(record, indent=2) + "\n", encoding="utf-8")
+        text = json.dumps(record.to_json(), indent=2) + "\n"
+        args.json.write_text(text, encoding="utf-8")
     _print_summary(record, args)
-    return 0 if record["status"] == "success" else 1
+    return 0 if record.succeeded else 1
 
 
-def _print_summary(record: dict[str, object], args: argparse.Namespace) -> None:
-    failure = record["failure"]
-    referee = record["referee"]
-    assert isinstance(referee, dict)
+def _print_summary(record: TrialRecord, args: argparse.Namespace) -> None:
+    failure = record.failure
+    referee = record.referee
     print(
-        f"{record['tree']} on {record['scene']} with {record['object']} "
-        f"(seed {record['seed']}): {str(record['status']).upper()} after "
-        f"{record['sim_time_s']} s of sim time ({record['wall_time_s']} s wall)"
+        f"{record.tree} on {record.scene} with {record.object} "
+        f"(seed {record.seed}): {record.status.upper()} after "
+        f"{record.sim_time_s} s of sim time ({record.wall_time_s} s wall)"
     )
-    if isinstance(failure, dict):
-        print(
-            f"  robot: {failure['reason']} at {failure['node']}: {failure['message']}"
-        )
-    verdict = "success" if referee["success"] else f"failure ({referee['reason']})"
+    if failure is not None:
+        print(f"  robot: {failure.reason.value} at {failure.node}: {failure.message}")
+    verdict = "success" if referee.success else f"failure ({referee.reason})"
     print(
-        f"  referee: {verdict}; held at end {referee['held_at_end']}, max table "
-        f"force {referee['max_table_force_N']} N, "
-        f"base travel {record['base_travel_m']} m"
+        f"  referee: {verdict}; held at end {referee.held_at_end}, max table "
+        f"force {referee.max_table_force_N} N, "
+        f"base travel {record.base_travel_m} m"
     )
     for flag, path in (
         ("recording", args.rrd),

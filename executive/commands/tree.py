@@ -9,27 +9,28 @@ code 2, before anything runs.
 from __future__ import annotations
 
 import argparse
-
-import py_trees
+from typing import TYPE_CHECKING
 
 from common.errors import InputError
-from executive.trees.builder import build_tree
-from executive.trees.loader import load_tree
-from executive.trees.registry import default_registry
-from executive.trees.spec import ArgValue
+
+if TYPE_CHECKING:
+    from executive.trees.spec import ArgValue
 
 __all__ = ("parse_arg", "register")
 
 
-def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+def register(
+    subparsers: argparse._SubParsersAction[argparse.ArgumentParser], help: str
+) -> None:
     """Add the ``tree`` subcommand.
 
     Args:
         subparsers: the ``lucy`` subparser collection.
+        help: its one line in ``lucy --help`` (from :mod:`executive.cli`).
     """
     parser = subparsers.add_parser(
         "tree",
-        help="validate a task tree file and print it",
+        help=help,
         description=(
             "Load a task tree (configs/tasks/*.yaml), expand its includes, check "
             "every skill, key, parameter and blackboard key, and print the tree. "
@@ -79,6 +80,11 @@ def parse_arg(text: str) -> tuple[str, ArgValue]:
 
 
 def _run(args: argparse.Namespace) -> int:
+    # Imported here: the skills (and the world below them) load only for this.
+    import py_trees
+
+    from executive.trees import build_tree, default_registry, load_tree
+
     registry = default_registry()
     tree_args = dict(parse_arg(a) for a in args.arg)
     spec = load_tree(args.file, registry=registry, args=tree_args)

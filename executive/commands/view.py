@@ -5,24 +5,23 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-import cv2
-
 from common.errors import InputError
-from world import Sim
-from world.views import trial_views
 
 __all__ = ("register",)
 
 
-def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+def register(
+    subparsers: argparse._SubParsersAction[argparse.ArgumentParser], help: str
+) -> None:
     """Add the ``view`` subcommand.
 
     Args:
         subparsers: the ``lucy`` subparser collection.
+        help: its one line in ``lucy --help`` (from :mod:`executive.cli`).
     """
     parser = subparsers.add_parser(
         "view",
-        help="render a scene with an object: overview and head camera side by side",
+        help=help,
         description=(
             "Build a scene with one object, reset it with a seed (object placed and "
             "settled, robot at its start pose) and write a PNG with the overview "
@@ -51,6 +50,12 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 
 def _run(args: argparse.Namespace) -> int:
+    # Imported here: `lucy --help` and the other subcommands start without them.
+    import cv2
+
+    from world import Sim
+    from world.views import trial_views
+
     if not 16 <= args.width <= 640 or not 16 <= args.height <= 480:
         raise InputError(
             f"view size {args.width}x{args.height} is outside 16x16 to 640x480",

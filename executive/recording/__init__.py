@@ -19,7 +19,7 @@ from executive.recording.blueprint import (
     WORLD,
     default_blueprint,
 )
-from executive.recording.motion_trace import MotionTrace, TraceSample
+from executive.recording.motion_trace import MotionPaths, MotionTrace, TraceSample
 from executive.recording.reader import (
     RecordingReader,
     TimedText,
@@ -51,6 +51,7 @@ __all__ = (
     "TREE_STATUS",
     "TREE_STRUCTURE",
     "WORLD",
+    "MotionPaths",
     "MotionTrace",
     "RecordingReader",
     "RunRecording",

@@ -7,6 +7,7 @@ straight moves) are kept: configuration and base goals have no planned hand path
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -17,7 +18,52 @@ from executive.runner import RunResult, RunStart, TickRecord
 from world.wholebody.goals import FollowMotionGoal, MotionFeedback
 from world.wholebody.server import WholeBodyServer
 
-__all__ = ("MotionTrace", "TraceSample")
+__all__ = ("MotionPaths", "MotionTrace", "TraceSample")
+
+
+def _floats(values: Sequence[float]) -> tuple[float, ...]:
+    return tuple(float(v) for v in values)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class MotionPaths:
+    """Planned and executed hand paths of the follow-motion goals (paper Fig. 6).
+
+    Attributes:
+        t: sample times (n,) [s].
+        planned: planned grasp points (n, 3) [m].
+        executed: executed grasp points (n, 3) [m].
+        max_deviation_m: the largest planned-executed distance [m].
+        min_m_cap: the smallest capability coefficient (1.0: the base never
+            joined).
+    """
+
+    t: tuple[float, ...] = ()
+    planned: tuple[tuple[float, ...], ...] = ()
+    executed: tuple[tuple[float, ...], ...] = ()
+    max_deviation_m: float = 0.0
+    min_m_cap: float = 1.0
+
+    def to_json(self) -> dict[str, Any]:
+        """The paths as JSON-able values."""
+        return {
+            "t": list(self.t),
+            "planned": [list(p) for p in self.planned],
+            "executed": [list(p) for p in self.executed],
+            "max_deviation_m": self.max_deviation_m,
+            "min_m_cap": self.min_m_cap,
+        }
+
+    @classmethod
+    def from_json(cls, data: Mapping[str, Any]) -> MotionPaths:
+        """Read paths written by :meth:`to_json`."""
+        return cls(
+            t=_floats(data.get("t", ())),
+            planned=tuple(_floats(p) for p in data.get("planned", ())),
+            executed=tuple(_floats(p) for p in data.get("executed", ())),
+            max_deviation_m=float(data.get("max_deviation_m", 0.0)),
+            min_m_cap=float(data.get("min_m_cap", 1.0)),
+        )
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -90,30 +136,29 @@ class MotionTrace:
             "sigma_min": np.array([f.sigma_min for f in fb]),
         }
 
-    def as_json(self, max_points: int = 200) -> dict[str, Any]:
-        """The paths, down-sampled to at most ``max_points`` (for the run JSON)."""
+    def paths(self, max_points: int = 200) -> MotionPaths:
+        """The paths, down-sampled to at most ``max_points`` (for the record).
+
+        Times are rounded to 1 ms, positions to 0.1 mm, m_cap to 0.001.
+        """
         arrays = self.arrays()
         n = len(arrays["t"])
-        keep: list[int] = (
-            np.unique(np.linspace(0, n - 1, min(n, max_points)).astype(int)).tolist()
-            if n
-            else []
+        if not n:
+            return MotionPaths()
+        keep: list[int] = np.unique(
+            np.linspace(0, n - 1, min(n, max_points)).astype(int)
+        ).tolist()
+        deviation = float(
+            np.max(np.linalg.norm(arrays["planned"] - arrays["executed"], axis=1))
         )
-        deviation = (
-            float(
-                np.max(np.linalg.norm(arrays["planned"] - arrays["executed"], axis=1))
-            )
-            if n
-            else 0.0
+        return MotionPaths(
+            t=tuple(round(float(arrays["t"][i]), 3) for i in keep),
+            planned=tuple(
+                tuple(round(float(v), 4) for v in arrays["planned"][i]) for i in keep
+            ),
+            executed=tuple(
+                tuple(round(float(v), 4) for v in arrays["executed"][i]) for i in keep
+            ),
+            max_deviation_m=round(deviation, 4),
+            min_m_cap=round(float(np.min(arrays["m_cap"])), 3),
         )
-        return {
-            "t": [round(float(arrays["t"][i]), 3) for i in keep],
-            "planned": [
-                [round(float(v), 4) for v in arrays["planned"][i]] for i in keep
-            ],
-            "executed": [
-                [round(float(v), 4) for v in arrays["executed"][i]] for i in keep
-            ],
-            "max_deviation_m": round(deviation, 4),
-            "min_m_cap": round(float(np.min(arrays["m_cap"])), 3) if n else 1.0,
-        }

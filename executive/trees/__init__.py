@@ -1,9 +1,11 @@
 """The YAML task-tree language: files to frozen specs to py_trees behaviours.
 
-``loader`` (:func:`load_tree`: read, include, substitute, validate), ``spec`` (the
-frozen node specs), ``args`` (tree arguments), ``registry`` (skills by name),
-``builder`` (:func:`build_tree`), ``decorators`` (sim-time decorators),
-``failures`` (the typed failure of a finished tree). The format: docs/trees.md.
+``loader`` (:func:`load_tree`: read, include, substitute, validate), ``nodes`` (one
+module per node kind: its spec, parse and build; the registry of node kinds),
+``spec`` (the tree spec and the walk over its nodes), ``args`` (tree arguments),
+``registry`` (skills by name), ``builder`` (:func:`build_tree`), ``decorators``
+(sim-time decorators), ``failures`` (the typed failure of a finished tree). The
+format: docs/trees.md.
 """
 
 from executive.trees.args import (
@@ -33,10 +35,17 @@ from executive.trees.failures import (
 )
 from executive.trees.loader import (
     NODE_KINDS,
-    SUCCESS_CRITERIA,
     TREE_KEYS,
     load_tree,
     validate_data_flow,
+)
+from executive.trees.nodes import (
+    BUILTIN_NODE_KINDS,
+    BuildContext,
+    NodeKind,
+    NodeKinds,
+    ParseContext,
+    node_kinds,
 )
 from executive.trees.registry import (
     SKILL_NAME_PATTERN,
@@ -64,23 +73,38 @@ from executive.trees.spec import (
     children_of,
     iter_nodes,
 )
+from executive.trees.success import (
+    SUCCESS_CRITERIA,
+    Held,
+    Placed,
+    SuccessCriterion,
+    Thresholds,
+    TrialFacts,
+)
 
 __all__ = (
     "ARG_NAME_PATTERN",
+    "BUILTIN_NODE_KINDS",
     "NAME_PATTERN",
     "NODE_KINDS",
     "SKILL_NAME_PATTERN",
     "SUCCESS_CRITERIA",
     "TREE_KEYS",
     "ArgValue",
+    "BuildContext",
     "DecoratorKind",
     "DecoratorSettings",
     "DecoratorSpec",
+    "Held",
     "Location",
     "NoSettings",
+    "NodeKind",
+    "NodeKinds",
     "NodeSpec",
     "ParallelPolicyKind",
     "ParallelSpec",
+    "ParseContext",
+    "Placed",
     "RepeatSettings",
     "RetrySettings",
     "SelectorSpec",
@@ -88,8 +112,11 @@ __all__ = (
     "SimTimeout",
     "SkillRegistry",
     "SkillSpec",
+    "SuccessCriterion",
+    "Thresholds",
     "TimeoutSettings",
     "TreeSpec",
+    "TrialFacts",
     "build_tree",
     "children_of",
     "default_registry",
@@ -100,6 +127,7 @@ __all__ = (
     "inverter",
     "iter_nodes",
     "load_tree",
+    "node_kinds",
     "oneshot",
     "plain_scalar",
     "repeat",

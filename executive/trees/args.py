@@ -18,9 +18,17 @@ from pathlib import Path
 from typing import Any
 
 from executive.errors import TreeArgumentError
-from executive.trees.spec import ArgValue
 
-__all__ = ("ARG_NAME_PATTERN", "plain_scalar", "substitute", "substitute_deep")
+__all__ = (
+    "ARG_NAME_PATTERN",
+    "ArgValue",
+    "plain_scalar",
+    "substitute",
+    "substitute_deep",
+)
+
+#: A tree argument's value: a YAML scalar.
+ArgValue = str | int | float | bool
 
 #: What an argument name looks like.
 ARG_NAME_PATTERN = r"[A-Za-z_][A-Za-z0-9_]*"

@@ -1,8 +1,9 @@
 """Task tree files: read once, validated completely, before anything is built.
 
 :func:`load_tree` reads a YAML tree file (``docs/trees.md`` describes the format),
-expands its includes, substitutes its arguments, checks every node kind, key, skill
-name, parameter, blackboard port and data flow, and returns a frozen
+checks its top-level keys, binds its arguments, expands its includes and parses
+every node through its node kind (:mod:`executive.trees.nodes`: the loader knows
+no kind but ``include``), then checks the data flow, and returns a frozen
 :class:`executive.trees.spec.TreeSpec`. Every problem is a
 :class:`executive.errors.TreeError` (a :class:`common.errors.ConfigError`) with the
 file, the line, the offending name and the valid choices.
@@ -11,58 +12,33 @@ file, the line, the offending name and the valid choices.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import re
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
-from common.errors import ConfigError
-from common.yaml_spec import line_of, load_yaml, parse_spec
+from common.yaml_spec import line_of, load_yaml
 from executive.errors import (
-    EmptyCompositeError,
     IncludeCycleError,
     IncludeNotFoundError,
-    SkillParamsError,
     TreeArgumentError,
-    TreeError,
     TreeKeyError,
-    TreePortError,
     TreeValueError,
     UnwrittenKeyError,
 )
-from executive.trees.args import (
-    ARG_NAME_PATTERN,
-    plain_scalar,
-    substitute,
-    substitute_deep,
-)
+from executive.trees.args import ARG_NAME_PATTERN, ArgValue, plain_scalar
+from executive.trees.nodes.context import ParseContext, check_keys, check_name
+from executive.trees.nodes.kind import Location, NodeKinds, NodeSpec
+from executive.trees.nodes.registry import BUILTIN_NODE_KINDS, INCLUDE
+from executive.trees.nodes.skill import SkillSpec
 from executive.trees.registry import SkillRegistry
-from executive.trees.spec import (
-    NAME_PATTERN,
-    ArgValue,
-    DecoratorKind,
-    DecoratorSettings,
-    DecoratorSpec,
-    Location,
-    NodeSpec,
-    NoSettings,
-    ParallelPolicyKind,
-    ParallelSpec,
-    RepeatSettings,
-    RetrySettings,
-    SelectorSpec,
-    SequenceSpec,
-    SkillSpec,
-    TimeoutSettings,
-    TreeSpec,
-    iter_nodes,
-)
-from skills.keys import is_valid_key
+from executive.trees.spec import TreeSpec, iter_nodes
+from executive.trees.success import SUCCESS_CRITERIA, Held, SuccessCriterion
 
 __all__ = (
     "NODE_KINDS",
-    "SUCCESS_CRITERIA",
     "TREE_KEYS",
     "load_tree",
     "validate_data_flow",
@@ -71,40 +47,13 @@ __all__ = (
 #: Top-level keys of a tree file.
 TREE_KEYS: tuple[str, ...] = ("name", "description", "args", "success", "root")
 #: What the referee checks after a run (``success:``; only the root file's counts).
-SUCCESS_CRITERIA: tuple[str, ...] = ("held", "placed")
 
-_COMPOSITES = ("sequence", "selector", "parallel")
-_DECORATORS = tuple(kind.value for kind in DecoratorKind)
+#: The key that says what a node is (exactly one per node): every built-in node
+#: kind, then ``include``.
+NODE_KINDS: tuple[str, ...] = (*BUILTIN_NODE_KINDS, INCLUDE)
 
-#: The key that says what a node is; exactly one per node.
-NODE_KINDS: tuple[str, ...] = (*_COMPOSITES, *_DECORATORS, "skill", "include")
-
-#: The keys each node kind allows (its kind key first).
-_NODE_KEYS: Mapping[str, tuple[str, ...]] = MappingProxyType(
-    {
-        "sequence": ("sequence", "memory", "children"),
-        "selector": ("selector", "memory", "children"),
-        "parallel": ("parallel", "policy", "synchronise", "selected", "children"),
-        **{kind: (kind, "name", "child") for kind in _DECORATORS},
-        "skill": ("skill", "name", "params", "in", "out"),
-        "include": ("include", "name", "args"),
-    }
-)
-
-_SETTINGS: Mapping[DecoratorKind, type[DecoratorSettings]] = MappingProxyType(
-    {
-        DecoratorKind.RETRY: RetrySettings,
-        DecoratorKind.TIMEOUT: TimeoutSettings,
-        DecoratorKind.REPEAT: RepeatSettings,
-        DecoratorKind.UNTIL_SUCCESS: NoSettings,
-        DecoratorKind.INVERTER: NoSettings,
-        DecoratorKind.FAILURE_IS_SUCCESS: NoSettings,
-    }
-)
-
-#: Suffix for the 2nd, 3rd, ... sibling of one name ("retreat#2"), so node paths
-#: stay unique; ``#`` cannot appear in a written name.
-_DUPLICATE_SUFFIX = "#"
+#: The keys an include allows (its kind key first).
+_INCLUDE_KEYS: tuple[str, ...] = (INCLUDE, "name", "args")
 
 
 def load_tree(
@@ -113,6 +62,7 @@ def load_tree(
     registry: SkillRegistry,
     args: Mapping[str, ArgValue] | None = None,
     provided_keys: Iterable[str] = (),
+    node_kinds: NodeKinds = BUILTIN_NODE_KINDS,
 ) -> TreeSpec:
     """Read, expand and validate a task tree file.
 
@@ -122,6 +72,8 @@ def load_tree(
         args: values for the tree's declared arguments (``--object mug``).
         provided_keys: blackboard keys the run writes before the first tick, so
             nodes may read them without a writer in the tree.
+        node_kinds: the node kinds the tree may use, by name (``include`` is
+            always there); pass the same to :func:`executive.trees.build_tree`.
 
     Returns:
         The validated spec.
@@ -131,7 +83,7 @@ def load_tree(
         executive.errors.TreeError: any problem in the tree (see ``docs/trees.md``,
             "Validation"), with file, line, name and choices.
     """
-    loader = _Loader(registry)
+    loader = _Loader(registry, node_kinds)
     source = Path(path)
     name, bound, root, success = loader.load_file(source, dict(args or {}), (), None)
     spec = TreeSpec(
@@ -150,7 +102,9 @@ def validate_data_flow(spec: TreeSpec, *, provided_keys: Iterable[str] = ()) -> 
     """Check that every blackboard key some node reads is written somewhere.
 
     The check is static: it does not follow the order of ticks, only that a
-    writer exists in the tree (or the run provides the key).
+    writer exists in the tree (or the run provides the key). Only skills touch
+    the blackboard (STYLE principle 8), so only skill leaves are read; the walk
+    reaches them under every node kind.
 
     Args:
         spec: the tree.
@@ -189,8 +143,11 @@ class _Scope:
 class _Loader:
     """Parses one tree file and its includes; collects the files it read."""
 
-    def __init__(self, registry: SkillRegistry) -> None:
+    def __init__(self, registry: SkillRegistry, node_kinds: NodeKinds) -> None:
         self.registry = registry
+        self.node_kinds = node_kinds
+        #: Every kind key a node may start with, for lookups and messages.
+        self.kind_names: tuple[str, ...] = (*(str(k) for k in node_kinds), INCLUDE)
         self.files: list[Path] = []
 
     # ------------------------------------------------------------ files
@@ -201,7 +158,7 @@ class _Loader:
         given: dict[str, ArgValue],
         stack: tuple[Path, ...],
         site: tuple[Location, Any] | None,
-    ) -> tuple[str, dict[str, ArgValue], NodeSpec, str]:
+    ) -> tuple[str, dict[str, ArgValue], NodeSpec, SuccessCriterion]:
         """Parse a file; ``site`` is the including node's location and raw args.
 
         Returns:
@@ -222,7 +179,7 @@ class _Loader:
                 line=line_of(data, ()),
                 choices=TREE_KEYS,
             )
-        _check_keys(data, TREE_KEYS, "task tree file", path)
+        check_keys(data, TREE_KEYS, what="task tree file", source=path)
         for key in ("name", "root"):
             if key not in data:
                 raise TreeKeyError(
@@ -232,35 +189,37 @@ class _Loader:
                     line=line_of(data, ()),
                     fix=f"Add {key}: at the top level",
                 )
-        name = _name(data["name"], None, path, line_of(data, ("name",)))
+        name = check_name(
+            data["name"], None, source=path, line=line_of(data, ("name",))
+        )
         declared = _declared_args(data.get("args"), path, line_of(data, ("args",)))
         bound = _bind_args(declared, given, path, data, site)
         scope = _Scope(source=path, args=bound, stack=(*stack, resolved))
-        root = self.node(data["root"], scope, line_of(data, ("root",)))
-        success = data.get("success", SUCCESS_CRITERIA[0])
+        root = self.node(scope, data["root"], line_of(data, ("root",)))
+        success = data.get("success", Held.name)
         if success not in SUCCESS_CRITERIA:
             raise TreeValueError(
                 f"unknown success criterion {success!r}",
                 name=str(success),
                 source=path,
                 line=line_of(data, ("success",)),
-                choices=SUCCESS_CRITERIA,
+                choices=tuple(SUCCESS_CRITERIA),
             )
-        return name, bound, root, str(success)
+        return name, bound, root, SUCCESS_CRITERIA[success]
 
     # ------------------------------------------------------------ nodes
 
-    def node(self, raw: Any, scope: _Scope, line: int | None) -> NodeSpec:
-        """Parse one node; ``line`` is used when ``raw`` carries none."""
+    def node(self, scope: _Scope, raw: Any, line: int | None) -> NodeSpec:
+        """Parse one node through its kind; ``line`` is used when ``raw`` has none."""
         if not isinstance(raw, Mapping) or not raw:
             raise TreeValueError(
                 f"a tree node must be a mapping with one node kind, got {raw!r}",
                 source=scope.source,
                 line=line,
-                choices=NODE_KINDS,
+                choices=self.kind_names,
             )
         line = line_of(raw, ()) or line
-        kinds = [key for key in raw if key in NODE_KINDS]
+        kinds = [key for key in raw if key in self.kind_names]
         if not kinds:
             first = str(next(iter(raw)))
             raise TreeKeyError(
@@ -268,7 +227,7 @@ class _Loader:
                 name=first,
                 source=scope.source,
                 line=line,
-                choices=NODE_KINDS,
+                choices=self.kind_names,
                 fix="Start the node with one of the node kinds",
             )
         if len(kinds) > 1:
@@ -277,343 +236,47 @@ class _Loader:
                 name=kinds[1],
                 source=scope.source,
                 line=line_of(raw, (kinds[1],)),
-                choices=NODE_KINDS,
+                choices=self.kind_names,
                 fix="Give each node exactly one kind; nest the others as children",
             )
         kind = kinds[0]
-        _check_keys(raw, _NODE_KEYS[kind], f"{kind} node", scope.source)
-        where = Location(source=scope.source, line=line)
-        if kind in ("sequence", "selector"):
-            return self.sequence_or_selector(kind, raw, scope, where)
-        if kind == "parallel":
-            return self.parallel(raw, scope, where)
-        if kind == "skill":
-            return self.skill(raw, scope, where)
-        if kind == "include":
-            return self.include(raw, scope, where)
-        return self.decorator(DecoratorKind(kind), raw, scope, where)
-
-    def sequence_or_selector(
-        self, kind: str, raw: Mapping[str, Any], scope: _Scope, where: Location
-    ) -> SequenceSpec | SelectorSpec:
-        name = _name(_sub(raw[kind], scope, raw, kind), kind, scope.source, where.line)
-        if "memory" not in raw:
-            raise TreeKeyError(
-                f"{kind} {name!r} needs an explicit memory: true or false",
-                name="memory",
-                source=scope.source,
-                line=where.line,
-                choices=("true", "false"),
-                fix="memory: true resumes at the RUNNING child; memory: false "
-                "re-ticks from the first child every tick",
-            )
-        memory = _bool(raw, "memory", scope)
-        children = self.children(kind, name, raw, scope, where)
-        if kind == "sequence":
-            return SequenceSpec(
-                name=name, memory=memory, children=children, where=where
-            )
-        return SelectorSpec(name=name, memory=memory, children=children, where=where)
-
-    def parallel(
-        self, raw: Mapping[str, Any], scope: _Scope, where: Location
-    ) -> ParallelSpec:
-        name = _name(
-            _sub(raw["parallel"], scope, raw, "parallel"),
-            "parallel",
-            scope.source,
-            where.line,
+        ctx = ParseContext(
+            where=Location(source=scope.source, line=line),
+            args=scope.args,
+            skills=self.registry,
+            parse_child=functools.partial(self.node, scope),
         )
-        policies = tuple(p.value for p in ParallelPolicyKind)
-        if "policy" not in raw:
-            raise TreeKeyError(
-                f"parallel {name!r} needs an explicit policy",
-                name="policy",
-                source=scope.source,
-                line=where.line,
-                choices=policies,
-                fix="Add policy: (it fails as soon as any child fails)",
-            )
-        policy_raw = _sub(raw["policy"], scope, raw, "policy")
-        if policy_raw not in policies:
-            raise TreeValueError(
-                f"unknown parallel policy {policy_raw!r}",
-                name=str(policy_raw),
-                source=scope.source,
-                line=line_of(raw, ("policy",)),
-                choices=policies,
-            )
-        policy = ParallelPolicyKind(policy_raw)
-        if "synchronise" in raw and policy is ParallelPolicyKind.SUCCESS_ON_ONE:
-            raise TreeKeyError(
-                "synchronise does not apply to policy success_on_one",
-                name="synchronise",
-                source=scope.source,
-                line=line_of(raw, ("synchronise",)),
-                fix="Remove synchronise:",
-            )
-        # py_trees' default: children that succeeded wait for the others.
-        synchronise = _bool(raw, "synchronise", scope) if "synchronise" in raw else True
-        children = self.children("parallel", name, raw, scope, where)
-        selected = self.selected(raw, policy, children, scope, where)
-        return ParallelSpec(
-            name=name,
-            policy=policy,
-            synchronise=synchronise,
-            selected=selected,
-            children=children,
-            where=where,
-        )
-
-    def selected(
-        self,
-        raw: Mapping[str, Any],
-        policy: ParallelPolicyKind,
-        children: tuple[NodeSpec, ...],
-        scope: _Scope,
-        where: Location,
-    ) -> tuple[str, ...]:
-        names = tuple(child.name for child in children)
-        if policy is not ParallelPolicyKind.SUCCESS_ON_SELECTED:
-            if "selected" in raw:
-                raise TreeKeyError(
-                    f"selected applies only to policy success_on_selected, "
-                    f"not {policy.value}",
-                    name="selected",
-                    source=scope.source,
-                    line=line_of(raw, ("selected",)),
-                    fix="Remove selected: or change the policy",
-                )
-            return ()
-        value = raw.get("selected")
-        if not isinstance(value, Sequence) or isinstance(value, str) or not value:
-            raise TreeValueError(
-                "policy success_on_selected needs selected: a list of child names",
-                name="selected",
-                source=scope.source,
-                line=line_of(raw, ("selected",)) or where.line,
-                choices=names,
-            )
-        selected: list[str] = []
-        for index, raw_item in enumerate(value):
-            item = _sub(raw_item, scope, value, index)
-            if item not in names:
-                raise TreeValueError(
-                    f"selected names {item!r}, which is not a child of this parallel",
-                    name=str(item),
-                    source=scope.source,
-                    line=line_of(value, (index,)),
-                    choices=names,
-                )
-            selected.append(str(item))
-        return tuple(selected)
-
-    def children(
-        self,
-        kind: str,
-        name: str,
-        raw: Mapping[str, Any],
-        scope: _Scope,
-        where: Location,
-    ) -> tuple[NodeSpec, ...]:
-        value = raw.get("children")
-        if value is None or (isinstance(value, Sequence) and not value):
-            raise EmptyCompositeError(
-                f"{kind} {name!r} has no children",
-                name=name,
-                source=scope.source,
-                line=line_of(raw, ("children",)) or where.line,
-                fix="Give it at least one child under children:",
-            )
-        if not isinstance(value, Sequence) or isinstance(value, str):
-            raise TreeValueError(
-                f"children of {kind} {name!r} must be a list of nodes",
-                name="children",
-                source=scope.source,
-                line=line_of(raw, ("children",)),
-            )
-        parsed = [
-            self.node(item, scope, line_of(value, (index,)))
-            for index, item in enumerate(value)
-        ]
-        return _unique_names(parsed)
-
-    def decorator(
-        self,
-        kind: DecoratorKind,
-        raw: Mapping[str, Any],
-        scope: _Scope,
-        where: Location,
-    ) -> DecoratorSpec:
-        settings_raw = raw[kind.value]
-        if settings_raw is None:
-            settings_raw = {}
-        if not isinstance(settings_raw, Mapping):
-            raise TreeValueError(
-                f"{kind.value} takes a mapping of settings, got {settings_raw!r}",
-                name=kind.value,
-                source=scope.source,
-                line=where.line,
-                choices=_field_names(_SETTINGS[kind]),
-                fix=f"Write e.g. {kind.value}: {{...}}",
-            )
-        data = substitute_deep(
-            settings_raw, scope.args, source=scope.source, line=where.line
-        )
-        what = f"{kind.value} settings"
-        settings = _parse_fields(
-            _SETTINGS[kind],
-            data,
-            error=TreeValueError,
-            name=kind.value,
-            what=what,
-            scope=scope,
-            line=where.line,
-        )
-        name = _name(
-            _sub(raw.get("name"), scope, raw, "name"),
-            kind.value,
-            scope.source,
-            line_of(raw, ("name",)),
-        )
-        if "child" not in raw:
-            raise TreeKeyError(
-                f"{kind.value} {name!r} needs a child",
-                name="child",
-                source=scope.source,
-                line=where.line,
-                fix="Add child: with the node it decorates",
-            )
-        child = self.node(raw["child"], scope, line_of(raw, ("child",)))
-        return DecoratorSpec(
-            name=name, kind=kind, settings=settings, child=child, where=where
-        )
-
-    def skill(
-        self, raw: Mapping[str, Any], scope: _Scope, where: Location
-    ) -> SkillSpec:
-        skill_name = _sub(raw["skill"], scope, raw, "skill")
-        if not isinstance(skill_name, str):
-            raise TreeValueError(
-                f"skill: takes a skill name, got {skill_name!r}",
-                source=scope.source,
-                line=where.line,
-                choices=self.registry.names(),
-            )
-        cls = self.registry.get(
-            skill_name, source=scope.source, line=line_of(raw, ("skill",))
-        )
-        name = _name(
-            _sub(raw.get("name"), scope, raw, "name"),
-            skill_name,
-            scope.source,
-            line_of(raw, ("name",)),
-        )
-        params_raw = raw.get("params")
-        if params_raw is None:
-            params_raw = {}
-        params_line = line_of(raw, ("params",)) or where.line
-        if not isinstance(params_raw, Mapping):
-            raise SkillParamsError(
-                f"params of skill {skill_name!r} must be a mapping, got {params_raw!r}",
-                name="params",
-                source=scope.source,
-                line=params_line,
-                choices=_field_names(cls.Params),
-            )
-        data = substitute_deep(
-            params_raw, scope.args, source=scope.source, line=params_line
-        )
-        what = f"params of skill {skill_name!r}"
-        params = _parse_fields(
-            cls.Params,
-            data,
-            error=SkillParamsError,
-            name=skill_name,
-            what=what,
-            scope=scope,
-            line=params_line,
-        )
-        inputs = self.ports(raw, "in", cls.INPUTS, skill_name, scope)
-        outputs = self.ports(raw, "out", cls.OUTPUTS, skill_name, scope)
-        return SkillSpec(
-            name=name,
-            skill=skill_name,
-            params=params,
-            inputs=MappingProxyType(inputs),
-            outputs=MappingProxyType(outputs),
-            where=where,
-        )
-
-    def ports(
-        self,
-        raw: Mapping[str, Any],
-        key: str,
-        declared: Mapping[str, str],
-        skill_name: str,
-        scope: _Scope,
-    ) -> dict[str, str]:
-        direction = "input" if key == "in" else "output"
-        ports = dict(declared)
-        value = raw.get(key)
-        if value is None:
-            return ports
-        if not isinstance(value, Mapping):
-            raise TreeValueError(
-                f"{key}: of skill {skill_name!r} must map {direction} ports to "
-                f"blackboard keys, got {value!r}",
-                name=key,
-                source=scope.source,
-                line=line_of(raw, (key,)),
-                choices=tuple(declared),
-            )
-        for port, raw_target in value.items():
-            line = line_of(value, (port,))
-            if port not in declared:
-                raise TreePortError(
-                    f"skill {skill_name!r} has no {direction} port {port!r}",
-                    name=str(port),
-                    source=scope.source,
-                    line=line,
-                    choices=tuple(declared),
-                    fix=f"Use one of its {direction} ports under {key}:",
-                )
-            target = _sub(raw_target, scope, value, port)
-            if not isinstance(target, str) or not is_valid_key(target):
-                raise TreeValueError(
-                    f"invalid blackboard key {target!r} for {direction} port {port!r}",
-                    name=str(target),
-                    source=scope.source,
-                    line=line,
-                    fix="Use lower-case snake case, optionally with '/' namespaces",
-                )
-            ports[str(port)] = target
-        return ports
+        if kind == INCLUDE:
+            check_keys(raw, _INCLUDE_KEYS, what=f"{kind} node", source=scope.source)
+            return self.include(raw, ctx, scope)
+        node_kind = self.node_kinds[kind]
+        check_keys(raw, node_kind.keys, what=f"{kind} node", source=scope.source)
+        return node_kind.parse_node(raw, ctx)
 
     def include(
-        self, raw: Mapping[str, Any], scope: _Scope, where: Location
+        self, raw: Mapping[str, Any], ctx: ParseContext, scope: _Scope
     ) -> NodeSpec:
-        rel = _sub(raw["include"], scope, raw, "include")
+        """Parse the included file; its root node replaces the include."""
+        rel = ctx.scalar(raw, INCLUDE)
         if not isinstance(rel, str) or not rel:
             raise TreeValueError(
                 f"include: takes a file name, got {rel!r}",
-                name="include",
-                source=scope.source,
-                line=where.line,
+                name=INCLUDE,
+                source=ctx.source,
+                line=ctx.where.line,
             )
-        target = scope.source.parent / rel
+        target = ctx.source.parent / rel
         if not target.is_file():
             folder = target.parent
             available = (
                 sorted(
-                    str(p.relative_to(scope.source.parent))
-                    for p in folder.glob("*.yaml")
+                    str(p.relative_to(ctx.source.parent)) for p in folder.glob("*.yaml")
                 )
                 if folder.is_dir()
                 else []
             )
             raise IncludeNotFoundError(
-                target, available, source=scope.source, line=where.line
+                target, available, source=ctx.source, line=ctx.where.line
             )
         args_raw = raw.get("args")
         if args_raw is None:
@@ -622,83 +285,27 @@ class _Loader:
             raise TreeValueError(
                 f"args: of an include must be a mapping, got {args_raw!r}",
                 name="args",
-                source=scope.source,
+                source=ctx.source,
                 line=line_of(raw, ("args",)),
             )
-        given: dict[str, ArgValue] = {}
-        for arg, raw_value in args_raw.items():
-            value = _sub(raw_value, scope, args_raw, arg)
-            given[str(arg)] = _scalar_arg(
-                value, str(arg), scope.source, line_of(args_raw, (arg,))
+        given: dict[str, ArgValue] = {
+            str(arg): _scalar_arg(
+                ctx.scalar(args_raw, arg),
+                str(arg),
+                ctx.source,
+                line_of(args_raw, (arg,)),
             )
-        _, _, root, _ = self.load_file(target, given, scope.stack, (where, args_raw))
+            for arg in args_raw
+        }
+        _, _, root, _ = self.load_file(
+            target, given, scope.stack, (ctx.where, args_raw)
+        )
         if "name" in raw:
-            name = _name(
-                _sub(raw["name"], scope, raw, "name"),
-                None,
-                scope.source,
-                line_of(raw, ("name",)),
-            )
-            root = dataclasses.replace(root, name=name)
+            root = dataclasses.replace(root, name=ctx.name(raw, "name", default=None))
         return root
 
 
-# ------------------------------------------------------------------ helpers
-
-
-def _check_keys(
-    raw: Mapping[str, Any], allowed: Sequence[str], what: str, source: Path
-) -> None:
-    for key in raw:
-        if key not in allowed:
-            raise TreeKeyError(
-                f"unknown key {key!r} in {what}",
-                name=str(key),
-                source=source,
-                line=line_of(raw, (key,)),
-                choices=allowed,
-                fix="Remove it or correct its spelling",
-            )
-
-
-def _sub(value: Any, scope: _Scope, parent: Any, key: Any) -> Any:
-    """Substitute arguments in one scalar value of ``parent[key]``."""
-    if isinstance(value, str):
-        return substitute(
-            value, scope.args, source=scope.source, line=line_of(parent, (key,))
-        )
-    return plain_scalar(value)
-
-
-def _name(value: Any, default: str | None, source: Path, line: int | None) -> str:
-    if value is None:
-        if default is None:
-            raise TreeValueError(
-                "a name is required here", source=source, line=line, fix="Add a name"
-            )
-        return default
-    if not isinstance(value, str) or re.fullmatch(NAME_PATTERN, value) is None:
-        raise TreeValueError(
-            f"invalid node name {value!r}",
-            name=str(value),
-            source=source,
-            line=line,
-            fix="Use letters, digits, '_', '.' and '-' only (no '/', '#' or spaces)",
-        )
-    return value
-
-
-def _bool(raw: Mapping[str, Any], key: str, scope: _Scope) -> bool:
-    value = _sub(raw[key], scope, raw, key)
-    if not isinstance(value, bool):
-        raise TreeValueError(
-            f"{key} must be true or false, got {value!r}",
-            name=key,
-            source=scope.source,
-            line=line_of(raw, (key,)),
-            choices=("true", "false"),
-        )
-    return value
+# ------------------------------------------------------------------ arguments
 
 
 def _scalar_arg(value: Any, name: str, source: Path, line: int | None) -> ArgValue:
@@ -784,73 +391,3 @@ def _bind_args(
             )
         bound[arg] = value
     return bound
-
-
-def _unique_names(children: list[NodeSpec]) -> tuple[NodeSpec, ...]:
-    seen: dict[str, int] = {}
-    unique: list[NodeSpec] = []
-    for child in children:
-        count = seen.get(child.name, 0) + 1
-        seen[child.name] = count
-        unique.append(
-            child
-            if count == 1
-            else dataclasses.replace(
-                child, name=f"{child.name}{_DUPLICATE_SUFFIX}{count}"
-            )
-        )
-    return tuple(unique)
-
-
-def _field_names(cls: type[Any]) -> tuple[str, ...]:
-    return tuple(f.name for f in dataclasses.fields(cls))
-
-
-def _parse_fields(
-    cls: type[Any],
-    data: Mapping[str, Any],
-    *,
-    error: type[TreeError],
-    name: str,
-    what: str,
-    scope: _Scope,
-    line: int | None,
-) -> Any:
-    """Validate a params/settings mapping into ``cls``; errors list every field."""
-    fields = dataclasses.fields(cls)
-    allowed = tuple(f.name for f in fields)
-    for key in data:
-        if key not in allowed:
-            raise error(
-                f"unknown key {key!r} in {what}",
-                name=str(key),
-                source=scope.source,
-                line=line_of(data, (key,)) or line,
-                choices=allowed,
-                fix="Remove it or correct its spelling",
-            )
-    for field in fields:
-        required = (
-            field.default is dataclasses.MISSING
-            and field.default_factory is dataclasses.MISSING
-        )
-        if required and field.name not in data:
-            raise error(
-                f"missing required key {field.name!r} in {what}",
-                name=field.name,
-                source=scope.source,
-                line=line,
-                choices=allowed,
-                fix=f"Add {field.name}:",
-            )
-    try:
-        return parse_spec(cls, data, source=scope.source, what=what)
-    except ConfigError as exc:
-        raise error(
-            f"{what}: {exc.problem}",
-            name=name,
-            source=scope.source,
-            line=exc.line if exc.line is not None else line,
-            choices=exc.choices,
-            fix=exc.fix,
-        ) from exc

@@ -1,40 +1,45 @@
-"""One trial: request, rig, the tick loop, the referee's judgement, the record.
+"""One trial: the request, the rig, the referee's judgement, the typed record.
 
+``request`` (:class:`TrialRequest`, :class:`Faults`: what defines a trial),
 ``run`` (:func:`run_trial`), ``rig`` (the simulation with the robot, built once per
-scene and object), ``judge`` (the referee's verdict after the tree). The tick loop
-itself is :mod:`executive.runner`.
+scene and object), ``faults`` (where injected faults enter), ``judge`` (the
+referee's verdict after the tree), ``record`` (:class:`TrialRecord`, its JSON
+form). The tick loop itself is :mod:`executive.runner`.
 """
 
-from executive.trial.judge import (
-    JudgeParams,
-    RefereeReason,
-    TrialJudge,
+from executive.trial.faults import faulty_placement, faulty_robot
+from executive.trial.judge import JudgeParams, TrialJudge, outcome_class
+from executive.trial.record import (
+    DetectionCheck,
+    PlacementRecord,
+    TrialError,
+    TrialRecord,
     Verdict,
-    outcome_class,
+    failure_from_json,
+    record_from_json,
 )
-from executive.trial.rig import (
-    Rig,
-    build_rig,
-    cached_rig,
-)
-from executive.trial.run import (
-    Faults,
-    OffsetPerception,
-    TrialRequest,
-    run_trial,
-)
+from executive.trial.request import Faults, TrialRequest
+from executive.trial.rig import Rig, build_rig, cached_rig
+from executive.trial.run import load_trial_tree, run_trial
 
 __all__ = (
+    "DetectionCheck",
     "Faults",
     "JudgeParams",
-    "OffsetPerception",
-    "RefereeReason",
+    "PlacementRecord",
     "Rig",
+    "TrialError",
     "TrialJudge",
+    "TrialRecord",
     "TrialRequest",
     "Verdict",
     "build_rig",
     "cached_rig",
+    "failure_from_json",
+    "faulty_placement",
+    "faulty_robot",
+    "load_trial_tree",
     "outcome_class",
+    "record_from_json",
     "run_trial",
 )

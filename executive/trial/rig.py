@@ -9,14 +9,13 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass
-from pathlib import Path
 
 from primitives import PrimitiveLibrary
 from skills.context import RobotHandles
 from world import HSR, HSRKinematics, Sim
 from world.perception import Perception
 from world.referee import Referee
-from world.wholebody.server import WholeBodyServer
+from world.wholebody import WholeBodyServer
 
 __all__ = ("Rig", "build_rig", "cached_rig")
 
@@ -29,17 +28,21 @@ class Rig:
     """A simulation with the robot, its controllers, perception and the referee.
 
     Attributes:
+        scene: the scene name or file the rig was built for.
+        object: the object id or file.
         sim: the simulation.
         robot: what skills act through (never the referee).
         referee: ground truth, for judging trials only.
     """
 
+    scene: str
+    object: str
     sim: Sim
     robot: RobotHandles
     referee: Referee
 
 
-def build_rig(scene: str | Path, obj: str | Path) -> Rig:
+def build_rig(scene: str, obj: str) -> Rig:
     """Build a rig for a scene and an object (names from ``configs/`` or paths).
 
     Args:
@@ -64,7 +67,7 @@ def build_rig(scene: str | Path, obj: str | Path) -> Rig:
         library=PrimitiveLibrary.load(),
         kinematics=kinematics,
     )
-    return Rig(sim=sim, robot=robot, referee=Referee(sim))
+    return Rig(scene=scene, object=obj, sim=sim, robot=robot, referee=Referee(sim))
 
 
 @functools.lru_cache(maxsize=_CACHED_RIGS)
@@ -72,8 +75,8 @@ def cached_rig(scene: str, obj: str) -> Rig:
     """A rig this process keeps for reuse across trials (same as :func:`build_rig`).
 
     Args:
-        scene: scene name or file path, as a string (the cache key).
-        obj: object id or file path, as a string.
+        scene: scene name or file path (the cache key).
+        obj: object id or file path.
 
     Returns:
         The process's rig for that pair.

@@ -1,22 +1,22 @@
 """One trial: a task tree on a scene with an object and a seed, judged after.
 
-:func:`run_trial` resets the rig to the seed, builds the tree, ticks it in lockstep
-with the simulation (:class:`executive.runner.Runner`), has the referee judge the
-outcome (:class:`executive.trial.judge.TrialJudge`) and returns the run's JSON record;
-with ``rrd`` set it also writes a Rerun recording of the whole run.
+:func:`run_trial` resets the rig to the request's seed, builds the tree, ticks it in
+lockstep with the simulation (:class:`executive.runner.Runner`), lets the sim run on
+for the referee's hold check (through the same runner), has the referee judge the
+outcome (:class:`executive.trial.judge.TrialJudge`) and returns the typed
+:class:`executive.trial.record.TrialRecord`; with ``request.rrd`` set it also writes
+a Rerun recording of the whole run.
 
-Faults can be injected for testing how failures surface: a pose estimate offset
-from what perception saw, or an empty table. A raised table or an obstacle under
-the path is a scene file (``extends:`` in ``configs/scenes``), not a fault here.
+The tree file is read once (:func:`load_trial_tree`; pass the spec on to
+:func:`run_trial`), the scene and object are named once (in the request; a rig
+built for another pair is refused), and the faults are applied in one place
+(:mod:`executive.trial.faults`).
 """
 
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping
-from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
@@ -30,105 +30,30 @@ from executive.runner import Runner, RunObserver, RunSettings, SimClock
 from executive.trees.builder import build_tree
 from executive.trees.loader import load_tree
 from executive.trees.registry import default_registry
+from executive.trees.spec import TreeSpec
+from executive.trial.faults import faulty_placement, faulty_robot
 from executive.trial.judge import JudgeParams, TrialJudge
+from executive.trial.record import PlacementRecord, TrialRecord
+from executive.trial.request import TrialRequest
 from executive.trial.rig import Rig, cached_rig
-from skills.context import RobotHandles, SkillContext
-from world import ObjectPlacement
-from world.perception import Detection, NotDetected, Perception, PerceptionParams
+from skills.context import SkillContext
 
-__all__ = ("Faults", "OffsetPerception", "TrialRequest", "run_trial")
-
-#: Where an empty table's object goes: behind the robot, on the floor [m from the
-#: table's near edge, negative is towards the robot and beyond].
-_EMPTY_TABLE_X_M = -1.6
+__all__ = ("load_trial_tree", "run_trial")
 
 
-@dataclass(frozen=True, slots=True, kw_only=True)
-class Faults:
-    """Faults to inject into a trial (all off by default).
-
-    Attributes:
-        pose_offset_m: added to every position perception reports, (x, y, z) in
-            the world [m]: a wrong pose estimate.
-        empty_table: put the object out of sight (on the floor behind the robot).
-    """
-
-    pose_offset_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    empty_table: bool = False
-
-    @property
-    def any(self) -> bool:
-        """Whether any fault is on."""
-        return self.empty_table or any(v != 0.0 for v in self.pose_offset_m)
-
-
-@dataclass(frozen=True, slots=True, kw_only=True)
-class TrialRequest:
-    """Everything that defines a trial.
-
-    Attributes:
-        task: the task tree file.
-        scene: scene name or file.
-        object: object id or file.
-        seed: placement and every random choice of the run.
-        args: the tree's arguments (``--arg NAME=VALUE``).
-        budget_s: sim-time budget of the tree [s].
-        tick_rate_hz: how often the tree is ticked [Hz].
-        rrd: write a Rerun recording here, or ``None``.
-        faults: injected faults.
-    """
-
-    task: Path
-    scene: str
-    object: str
-    seed: int = 0
-    args: Mapping[str, Any] = field(default_factory=dict)
-    budget_s: float = 120.0
-    tick_rate_hz: float = 10.0
-    rrd: Path | None = None
-    faults: Faults = field(default_factory=Faults)
-
-
-class OffsetPerception(Perception):
-    """Perception whose reported positions are off by a fixed offset (a fault).
+def load_trial_tree(request: TrialRequest) -> TreeSpec:
+    """Read and validate the request's tree with its arguments (no simulation).
 
     Args:
-        inner: the real perception.
-        offset_m: added to the position, centroid and box centre (3,) [m].
+        request: the trial.
+
+    Returns:
+        The validated tree.
+
+    Raises:
+        common.InputError: a bad task file or argument.
     """
-
-    def __init__(self, inner: Perception, offset_m: tuple[float, float, float]) -> None:
-        super().__init__(inner.params, inner.appearance)
-        self._offset = np.asarray(offset_m, dtype=np.float64)
-
-    def with_params(self, params: PerceptionParams) -> Perception:
-        """Other settings, the same offset."""
-        return OffsetPerception(
-            Perception(params, self.appearance), tuple(self._offset)
-        )
-
-    def detect(
-        self,
-        frame: Any,
-        *,
-        target: str | None = None,
-        rng: np.random.Generator,
-    ) -> Detection | NotDetected:
-        """Detect, then shift what was found."""
-        result = super().detect(frame, target=target, rng=rng)
-        if not isinstance(result, Detection):
-            return result
-        import dataclasses
-
-        box = dataclasses.replace(
-            result.box, center_world=result.box.center_world + self._offset
-        )
-        return dataclasses.replace(
-            result,
-            position_world=result.position_world + self._offset,
-            centroid_world=result.centroid_world + self._offset,
-            box=box,
-        )
+    return load_tree(request.task, registry=default_registry(), args=request.args_dict)
 
 
 def _relative(path: Path) -> str:
@@ -138,47 +63,44 @@ def _relative(path: Path) -> str:
         return str(path)
 
 
-def run_trial(request: TrialRequest, rig: Rig | None = None) -> dict[str, Any]:
+def run_trial(
+    request: TrialRequest, *, tree: TreeSpec | None = None, rig: Rig | None = None
+) -> TrialRecord:
     """Run one trial and judge it.
 
     Args:
         request: what to run.
-        rig: the rig to use (default: this process's cached rig for the scene and
-            object).
+        tree: the request's tree from :func:`load_trial_tree` (default: read it
+            now, before the simulation is touched).
+        rig: the rig to use (default: this process's cached rig for the request's
+            scene and object).
 
     Returns:
-        The run record (JSON-able): ``status``, ``failure``, ``referee``, ``task``,
-        ``scene``, ``object``, ``seed``, ``sim_time_s``, ``wall_time_s``,
-        ``base_travel_m``, ``paths``, ``detection`` and more.
+        The trial's record.
 
     Raises:
         common.InputError: a bad task file, scene, object or argument.
+        ValueError: ``rig`` was built for another scene or object than the
+            request names.
     """
     wall_start = time.perf_counter()
     registry = default_registry()
     # Validate the tree before touching the simulation: bad input fails fast.
-    spec = load_tree(request.task, registry=registry, args=_args(request))
+    spec = tree if tree is not None else load_trial_tree(request)
     rig = rig or cached_rig(request.scene, request.object)
-    sim, robot = rig.sim, rig.robot
-    placement = None
-    if request.faults.empty_table:
-        placement = ObjectPlacement(
-            x_from_near_edge_m=_EMPTY_TABLE_X_M, y_m=0.0, yaw_rad=0.0
+    if (rig.scene, rig.object) != (request.scene, request.object):
+        raise ValueError(
+            f"the rig was built for {rig.scene}/{rig.object}, the request names "
+            f"{request.scene}/{request.object}"
         )
-    reset = sim.reset(request.seed, placement=placement)
-    if request.faults.any:
-        robot = RobotHandles(
-            hsr=robot.hsr,
-            server=robot.server,
-            perception=OffsetPerception(robot.perception, request.faults.pose_offset_m),
-            library=robot.library,
-            kinematics=robot.kinematics,
-        )
+    sim = rig.sim
+    reset = sim.reset(request.seed, placement=faulty_placement(request.faults))
+    robot = faulty_robot(rig.robot, request.faults)
     root = build_tree(spec, registry)
     context = SkillContext(
         clock=SimClock(sim), rng=np.random.default_rng(request.seed), robot=robot
     )
-    judge = TrialJudge(sim, robot.hsr, rig.referee, JudgeParams())
+    judge = TrialJudge(robot.hsr, rig.referee, JudgeParams())
     trace = MotionTrace(robot.server)
     observers: list[RunObserver] = [judge, trace]
     recording = None
@@ -194,7 +116,7 @@ def run_trial(request: TrialRequest, rig: Rig | None = None) -> dict[str, Any]:
             WorldRecorder(recording, robot.hsr, trace, rig.referee),
         ]
     try:
-        result = Runner(
+        runner = Runner(
             root,
             sim=sim,
             context=context,
@@ -202,7 +124,9 @@ def run_trial(request: TrialRequest, rig: Rig | None = None) -> dict[str, Any]:
                 budget_s=request.budget_s, tick_rate_hz=request.tick_rate_hz
             ),
             observers=observers,
-        ).run()
+        )
+        result = runner.run()
+        runner.hold(judge.hold_s)
         verdict = judge.verdict(spec.success)
         if recording is not None:
             recording.set_time(sim.time_s)
@@ -216,36 +140,31 @@ def run_trial(request: TrialRequest, rig: Rig | None = None) -> dict[str, Any]:
     finally:
         if recording is not None:
             recording.close()
-    record: dict[str, Any] = {
-        "task": _relative(request.task),
-        "tree": spec.name,
-        "scene": request.scene,
-        "object": request.object,
-        "seed": request.seed,
-        "status": "success" if result.succeeded else "failure",
-        "failure": None if result.failure is None else result.failure.as_json(),
-        "failures_seen": [f.as_json() for f in result.failures_seen],
-        "referee": verdict.as_json(),
-        "sim_time_s": round(result.sim_time_s, 3),
-        "wall_time_s": round(time.perf_counter() - wall_start, 3),
-        "run_wall_time_s": round(result.wall_time_s, 3),
-        "ticks": result.ticks,
-        "base_travel_m": round(verdict.base_travel_m, 4),
-        "placement": {
-            "x_from_near_edge_m": round(reset.placement.x_from_near_edge_m, 4),
-            "y_m": round(reset.placement.y_m, 4),
-            "yaw_rad": round(reset.placement.yaw_rad, 4),
-        },
-        "paths": trace.as_json(),
-        "detections": verdict.detections,
-        "faults": {
-            "pose_offset_m": list(request.faults.pose_offset_m),
-            "empty_table": request.faults.empty_table,
-        },
-        "rrd": None if request.rrd is None else str(request.rrd),
-    }
-    return record
-
-
-def _args(request: TrialRequest) -> dict[str, Any]:
-    return dict(request.args)
+    placement = reset.placement
+    return TrialRecord(
+        trial_id=request.trial_id,
+        index=request.index,
+        task=_relative(request.task),
+        tree=spec.name,
+        scene=request.scene,
+        object=request.object,
+        seed=request.seed,
+        status="success" if result.succeeded else "failure",
+        failure=result.failure,
+        failures_seen=result.failures_seen,
+        referee=verdict,
+        sim_time_s=round(result.sim_time_s, 3),
+        wall_time_s=round(time.perf_counter() - wall_start, 3),
+        run_wall_time_s=round(result.wall_time_s, 3),
+        ticks=result.ticks,
+        base_travel_m=verdict.base_travel_m,
+        placement=PlacementRecord(
+            x_from_near_edge_m=round(placement.x_from_near_edge_m, 4),
+            y_m=round(placement.y_m, 4),
+            yaw_rad=round(placement.yaw_rad, 4),
+        ),
+        paths=trace.paths(),
+        detections=judge.detections,
+        faults=request.faults,
+        rrd=None if request.rrd is None else str(request.rrd),
+    )

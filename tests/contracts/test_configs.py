@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from common import REPO_ROOT, configs_dir, load_yaml
-from executive.campaign.campaign import load_campaign, resolve_task
+from executive.campaign import load_campaign, resolve_task
 from executive.runner import SimClock, preorder
 from executive.trees.builder import build_tree
 from executive.trees.loader import load_tree

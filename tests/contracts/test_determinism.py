@@ -10,31 +10,27 @@ rig into the next.
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
 import pytest
 
 from common import REPO_ROOT
-from executive.trial.rig import cached_rig
-from executive.trial.run import TrialRequest, run_trial
+from executive.trial import TrialRequest, cached_rig, run_trial
 
 TASK = REPO_ROOT / "configs" / "tasks" / "grasp.yaml"
 SCENE, OBJECT = "dining_table", "noodle_box"
-#: Keys of the record measured with the wall clock: the only ones that may differ.
-WALL_KEYS = ("wall_time_s", "run_wall_time_s")
 
 
-def _run(seed: int) -> tuple[dict[str, Any], np.ndarray]:
+def _run(seed: int) -> tuple[dict, np.ndarray]:
     rig = cached_rig(SCENE, OBJECT)
     record = run_trial(
-        TrialRequest(task=TASK, scene=SCENE, object=OBJECT, seed=seed), rig
+        TrialRequest(task=TASK, scene=SCENE, object=OBJECT, seed=seed), rig=rig
     )
-    for key in WALL_KEYS:
-        assert key in record, f"the record lost {key!r}: update WALL_KEYS"
-        del record[key]
+    # Everything but the wall times (measured with the wall clock) and the path
+    # of the recording.
+    comparable = record.comparable()
+    assert "wall_time_s" not in comparable and "ticks" in comparable
     state = np.concatenate([rig.sim.data.qpos, rig.sim.data.qvel])
-    return record, state
+    return comparable, state
 
 
 def test_the_same_seed_gives_the_same_trial() -> None:
@@ -54,8 +50,5 @@ def test_the_same_seed_gives_the_same_trial_on_other_scenes(scene: str) -> None:
     request = TrialRequest(task=TASK, scene=scene, object="mug", seed=2)
     records = []
     for _ in range(2):
-        record = run_trial(request, rig)
-        for key in WALL_KEYS:
-            del record[key]
-        records.append(record)
+        records.append(run_trial(request, rig=rig).comparable())
     assert records[0] == records[1]

@@ -8,13 +8,14 @@ from pathlib import Path
 import pytest
 
 from common import ConfigError
-from executive.campaign.campaign import (
+from executive.campaign import (
     CampaignSpec,
     load_campaign,
     plan_trials,
     read_results,
     run_campaign,
 )
+from executive.trial import TrialError, TrialRecord
 from tests.executive.campaign_fns import Interrupt, crashing_trial, seeded_trial
 
 
@@ -35,8 +36,8 @@ def _plan(tmp_path: Path) -> tuple[CampaignSpec, list]:
     return spec, list(plan_trials(spec, path))
 
 
-def _ids(results: list[dict]) -> list[str]:
-    return sorted(r["trial_id"] for r in results)
+def _ids(results: list) -> list[str]:
+    return sorted(r.trial_id for r in results)
 
 
 def test_plan_expands_scenes_objects_seeds(tmp_path: Path) -> None:
@@ -96,11 +97,12 @@ def test_crashed_trials_become_errors_and_the_rest_run(tmp_path: Path) -> None:
     summary = run_campaign(
         trials, out, trial_fn=crashing_trial, workers=2, progress=False
     )
-    by_id = {r["trial_id"]: r for r in read_results(out / "trials.jsonl")}
+    by_id = {r.trial_id: r for r in read_results(out / "trials.jsonl")}
     assert set(by_id) == {t.trial_id for t in trials}
-    assert by_id["dining_table/mug/01"]["error"]["type"] == "WorkerCrashed"
-    assert by_id["dining_table/mug/02"]["error"]["message"] == "boom in trial 2"
-    assert by_id["dining_table/mug/00"]["status"] in {"success", "failure"}
+    crashed, raised = by_id["dining_table/mug/01"], by_id["dining_table/mug/02"]
+    assert isinstance(crashed, TrialError) and crashed.error_type == "WorkerCrashed"
+    assert isinstance(raised, TrialError) and raised.message == "boom in trial 2"
+    assert isinstance(by_id["dining_table/mug/00"], TrialRecord)
     assert summary.errors == 2
     # Errors are not "finished": a second run retries them.
     again = run_campaign(trials, out, trial_fn=seeded_trial, progress=False)
@@ -109,8 +111,9 @@ def test_crashed_trials_become_errors_and_the_rest_run(tmp_path: Path) -> None:
 
 def _outcomes(path: Path) -> dict[str, tuple]:
     return {
-        r["trial_id"]: (r["status"], r["seed"], r["sim_time_s"])
+        r.trial_id: (r.status, r.seed, r.sim_time_s)
         for r in read_results(path)
+        if isinstance(r, TrialRecord)
     }
 
 

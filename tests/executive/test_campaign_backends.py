@@ -6,16 +6,14 @@ from pathlib import Path
 
 import pytest
 
-from executive.campaign.campaign import (
+from executive.campaign import (
     load_campaign,
     plan_trials,
     read_results,
     run_campaign,
+    run_campaign_trial,
 )
-from executive.campaign.worker import run_campaign_trial
-
-#: Fields that depend on nothing but the seed (wall times and paths to files differ).
-DETERMINISTIC = ("status", "failure", "referee", "sim_time_s", "base_travel_m", "paths")
+from executive.trial import TrialRecord
 
 
 def _campaign(tmp_path: Path) -> Path:
@@ -27,10 +25,12 @@ def _campaign(tmp_path: Path) -> Path:
     return path
 
 
-def _outcomes(out: Path) -> dict[str, tuple]:
+def _outcomes(out: Path) -> dict[str, dict]:
+    # Everything but the wall times and the recording's path.
     return {
-        r["trial_id"]: tuple(str(r[k]) for k in DETERMINISTIC)
+        r.trial_id: r.comparable()
         for r in read_results(out / "trials.jsonl")
+        if isinstance(r, TrialRecord)
     }
 
 

@@ -16,8 +16,8 @@ import pytest
 
 from common import REPO_ROOT
 from executive.recording.reader import RecordingReader, verify_recording
+from executive.trial import Faults, TrialRecord, TrialRequest, run_trial
 from executive.trial.judge import outcome_class
-from executive.trial.run import Faults, TrialRequest, run_trial
 
 GRASP = REPO_ROOT / "configs" / "tasks" / "grasp.yaml"
 OBJECTS = (
@@ -41,13 +41,14 @@ OBJECTS = (
 CI_CASES = (("dining_table", "noodle_box", 0), ("coffee_table", "mug", 0))
 
 
-def _trial(scene: str, obj: str, seed: int, **kwargs: object) -> dict:
+def _trial(scene: str, obj: str, seed: int, **kwargs: object) -> TrialRecord:
     return run_trial(
         TrialRequest(task=GRASP, scene=scene, object=obj, seed=seed, **kwargs)
     )
 
 
-def _assert_record_shape(record: dict) -> None:
+def _assert_record_shape(record: TrialRecord) -> None:
+    data = record.to_json()
     for key in (
         "status",
         "failure",
@@ -60,9 +61,10 @@ def _assert_record_shape(record: dict) -> None:
         "wall_time_s",
         "base_travel_m",
     ):
-        assert key in record, key
-    assert set(record["referee"]) >= {"success", "reason"}
-    json.dumps(record)  # JSON-able
+        assert key in data, key
+    assert set(data["referee"]) >= {"success", "reason"}
+    # JSON-able, and read back to the same record.
+    assert TrialRecord.from_json(json.loads(json.dumps(data))) == record
 
 
 @pytest.mark.slow
@@ -71,13 +73,13 @@ def _assert_record_shape(record: dict) -> None:
 def test_grasp_succeeds_and_the_referee_agrees(scene: str, obj: str, seed: int) -> None:
     record = _trial(scene, obj, seed)
     _assert_record_shape(record)
-    assert record["status"] == "success", record["failure"]
-    assert record["referee"]["success"], record["referee"]
-    assert record["failure"] is None
-    assert 5.0 < record["sim_time_s"] < 60.0
-    assert record["paths"]["executed"], "the motion trace is empty"
+    assert record.status == "success", record.failure
+    assert record.referee.success, record.referee
+    assert record.failure is None
+    assert 5.0 < record.sim_time_s < 60.0
+    assert record.paths.executed, "the motion trace is empty"
     # Planned and executed differ, within tolerance (the paper's Fig. 6).
-    assert record["paths"]["max_deviation_m"] < 0.05
+    assert record.paths.max_deviation_m < 0.05
 
 
 @pytest.mark.slow
@@ -86,41 +88,42 @@ def test_grasp_succeeds_and_the_referee_agrees(scene: str, obj: str, seed: int) 
 def test_every_object_runs_and_failures_are_explained(scene: str, obj: str) -> None:
     record = _trial(scene, obj, 1)
     _assert_record_shape(record)
-    if record["status"] == "failure":
-        assert record["failure"]["reason"] != "unspecified"
-        assert record["failure"]["message"]
-    if not record["referee"]["success"]:
-        assert record["referee"]["reason"] is not None
+    if record.status == "failure":
+        assert record.failure is not None
+        assert record.failure.reason != "unspecified"
+        assert record.failure.message
+    if not record.referee.success:
+        assert record.referee.reason is not None
 
 
 def test_glass_shelf_under_the_path_is_a_collision() -> None:
     record = _trial("dining_table_glass_shelf", "noodle_box", 0)
-    assert record["failure"]["reason"] == "collision", record["failure"]
-    assert record["referee"]["reason"] == "collision"
+    assert record.failure.reason == "collision", record.failure
+    assert record.referee.reason == "collision"
 
 
 def test_offset_pose_estimate_is_a_missed_grasp() -> None:
     record = _trial(
         "dining_table", "noodle_box", 0, faults=Faults(pose_offset_m=(0.0, 0.12, 0.0))
     )
-    assert record["failure"]["reason"] == "missed_grasp", record["failure"]
-    assert outcome_class(record["failure"]["reason"]) == record["referee"]["reason"]
+    assert record.failure.reason == "missed_grasp", record.failure
+    assert outcome_class(record.failure.reason) == record.referee.reason
 
 
 def test_low_pose_estimate_hits_the_table() -> None:
     record = _trial(
         "dining_table", "noodle_box", 0, faults=Faults(pose_offset_m=(0.0, 0.0, -0.05))
     )
-    assert record["failure"]["reason"] == "collision", record["failure"]
-    assert record["referee"]["reason"] == "collision"
+    assert record.failure.reason == "collision", record.failure
+    assert record.referee.reason == "collision"
 
 
 def test_empty_table_is_not_detected() -> None:
     record = _trial("dining_table", "noodle_box", 0, faults=Faults(empty_table=True))
-    assert record["failure"]["reason"] == "not_detected", record["failure"]
-    assert "find" in record["failure"]["node"]
-    assert record["referee"]["reason"] == "not_grasped"
-    assert record["base_travel_m"] < 0.01
+    assert record.failure.reason == "not_detected", record.failure
+    assert "find" in record.failure.node
+    assert record.referee.reason == "not_grasped"
+    assert record.base_travel_m < 0.01
 
 
 EXPECTED_ENTITIES = (
@@ -174,8 +177,7 @@ def test_lucy_run_writes_json_rrd_and_picture(tmp_path: Path) -> None:
         cwd=REPO_ROOT,
     )
     assert result.returncode == 0, result.stdout + result.stderr
-    record = json.loads(out.read_text())
-    _assert_record_shape(record)
+    _assert_record_shape(TrialRecord.from_json(json.loads(out.read_text())))
     assert png.stat().st_size > 10_000
     verify_recording(rrd)
     entities = set(RecordingReader(rrd).entity_paths)

@@ -15,8 +15,8 @@ import pytest
 from common import REPO_ROOT
 from executive.trees.loader import load_tree
 from executive.trees.registry import default_registry
+from executive.trial import TrialRecord, TrialRequest, run_trial
 from executive.trial.judge import outcome_class
-from executive.trial.run import TrialRequest, run_trial
 
 PICK_AND_PLACE = REPO_ROOT / "configs" / "tasks" / "pick_and_place.yaml"
 #: The place point is 0.15 m to the side of the pick-up point: the object moves
@@ -41,44 +41,50 @@ SLOW_CASES = (
 )
 
 
-def _trial(scene: str, obj: str, seed: int, **args: object) -> dict:
-    return run_trial(
-        TrialRequest(task=PICK_AND_PLACE, scene=scene, object=obj, seed=seed, args=args)
+def _trial(scene: str, obj: str, seed: int, **args: object) -> TrialRecord:
+    request = TrialRequest(
+        task=PICK_AND_PLACE,
+        scene=scene,
+        object=obj,
+        seed=seed,
+        args=TrialRequest.pairs(args),
     )
+    return run_trial(request)
 
 
-def _assert_placed(record: dict) -> None:
-    assert record["status"] == "success", record["failure"]
-    assert record["failure"] is None
-    assert record["referee"]["success"], record["referee"]
-    assert not record["referee"]["held_at_end"]
-    moved = record["referee"]["object_moved_m"]
+def _assert_placed(record: TrialRecord) -> None:
+    assert record.status == "success", record.failure
+    assert record.failure is None
+    assert record.referee.success, record.referee
+    assert not record.referee.held_at_end
+    moved = record.referee.object_moved_m
     assert moved == pytest.approx(PLACE_OFFSET_M, abs=MOVED_TOLERANCE_M)
-    assert record["sim_time_s"] < MAX_SIM_S
-    json.dumps(record)
+    assert record.sim_time_s < MAX_SIM_S
+    json.dumps(record.to_json())
 
 
 def test_the_tree_validates_with_the_placed_criterion() -> None:
     spec = load_tree(PICK_AND_PLACE, registry=default_registry())
-    assert spec.success == "placed"
+    assert spec.success.name == "placed"
     assert spec.name == "pick_and_place"
 
 
 def test_the_mug_is_placed_on_the_dining_table() -> None:
     record = _trial("dining_table", "mug", 0)
     _assert_placed(record)
-    assert record["tree"] == "pick_and_place"
-    assert record["failures_seen"] == []
+    assert record.tree == "pick_and_place"
+    assert record.failures_seen == ()
 
 
 def test_a_dropped_bottle_is_knocked_over_and_the_referee_agrees() -> None:
     record = _trial("dining_table", "shampoo_bottle", 1, release_height_m=0.15)
-    assert record["status"] == "failure"
-    failure = record["failure"]
-    assert failure["reason"] == "knocked_over", failure
-    assert failure["node"] == "pick_and_place/place"
-    assert record["referee"]["reason"] == "knocked_over", record["referee"]
-    assert outcome_class(failure["reason"], success="placed") == "knocked_over"
+    assert record.status == "failure"
+    failure = record.failure
+    assert failure is not None
+    assert failure.reason == "knocked_over", failure
+    assert failure.node == "pick_and_place/place"
+    assert record.referee.reason == "knocked_over", record.referee
+    assert outcome_class(failure.reason) == "knocked_over"
 
 
 def test_an_object_lost_while_carried_is_a_slip_for_both() -> None:
@@ -86,9 +92,10 @@ def test_an_object_lost_while_carried_is_a_slip_for_both() -> None:
     # out of the closed gripper: the robot sees it before releasing, and the referee
     # sees it leave fingers that were not opening.
     record = _trial("dining_table", "pringles_can", 0)
-    failure = record["failure"]
-    assert failure["reason"] == "slip", failure
-    assert record["referee"]["reason"] == "slip", record["referee"]
+    failure = record.failure
+    assert failure is not None
+    assert failure.reason == "slip", failure
+    assert record.referee.reason == "slip", record.referee
 
 
 @pytest.mark.slow

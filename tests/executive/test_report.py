@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from pathlib import Path
 
@@ -9,8 +10,11 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from executive.campaign.campaign import CampaignSpec
-from executive.campaign.report import summarise, wilson_interval, write_report
+from executive.campaign import CampaignSpec, summarise, wilson_interval, write_report
+from executive.recording.motion_trace import MotionPaths
+from executive.trial import TrialError, TrialRecord, TrialRequest
+from skills.failure import FailureReason
+from tests.executive.campaign_fns import stand_in_record
 
 # Reference values of the Wilson score interval computed by hand (z = 1.96).
 WILSON_TOL = 5e-4  # the published tables round to 3-4 digits
@@ -35,23 +39,30 @@ def test_wilson_contains_the_estimate(kn: tuple[int, int]) -> None:
 
 def _record(
     obj: str, scene: str, i: int, *, ok: bool, robot: str | None, ref: str | None
-):
-    return {
-        "trial_id": f"{scene}/{obj}/{i:02d}",
-        "object": obj,
-        "scene": scene,
-        "seed": i,
-        "status": "success" if robot is None else "failure",
-        "failure": None
-        if robot is None
-        else {"reason": robot, "node": "g", "sim_time": 1},
-        "referee": {"success": ok, "reason": ref},
-        "paths": {
-            "t": [0, 1, 2],
-            "planned": [[0, 0, 0]] * 3,
-            "executed": [[0, 0, 0]] * 3,
-        },
-    }
+) -> TrialRecord:
+    request = TrialRequest(
+        task=Path("t.yaml"),
+        scene=scene,
+        object=obj,
+        seed=i,
+        trial_id=f"{scene}/{obj}/{i:02d}",
+        index=i,
+    )
+    record = stand_in_record(request, success=robot is None)
+    failure = record.failure
+    if failure is not None and robot is not None:
+        failure = dataclasses.replace(failure, reason=FailureReason(robot))
+    return dataclasses.replace(
+        record,
+        failure=failure,
+        failures_seen=() if failure is None else (failure,),
+        referee=dataclasses.replace(record.referee, success=ok, reason=ref),
+        paths=MotionPaths(
+            t=(0.0, 1.0, 2.0),
+            planned=((0.0, 0.0, 0.0),) * 3,
+            executed=((0.0, 0.0, 0.0),) * 3,
+        ),
+    )
 
 
 def test_report_table_reasons_and_agreement(tmp_path: Path) -> None:
@@ -61,17 +72,18 @@ def test_report_table_reasons_and_agreement(tmp_path: Path) -> None:
         _record("mug", "dining_table", 2, ok=False, robot="missed_grasp", ref="slip"),
         # The robot believed it succeeded, the referee saw the object fall.
         _record("mug", "coffee_table", 0, ok=False, robot=None, ref="slip"),
-        {
-            "trial_id": "coffee_table/mug/01",
-            "object": "mug",
-            "scene": "coffee_table",
-            "seed": 1,
-            "status": "error",
-            "error": {"type": "X", "message": "bad"},
-        },
+        TrialError(
+            trial_id="coffee_table/mug/01",
+            index=1,
+            object="mug",
+            scene="coffee_table",
+            seed=1,
+            error_type="X",
+            message="bad",
+        ),
     ]
     (tmp_path / "trials.jsonl").write_text(
-        "".join(json.dumps(r) + "\n" for r in records)
+        "".join(json.dumps(r.to_json()) + "\n" for r in records)
     )
     cells = summarise(records)
     assert cells[("mug", "dining_table")].successes == 1

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+import executive.trees
 from executive.cli import main
 from executive.commands import tree as tree_command
 from tests.executive.helpers import write_tree
@@ -27,7 +28,8 @@ root:
 
 @pytest.fixture
 def stub_registry(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(tree_command, "default_registry", lambda: STUBS)
+    # `lucy tree` looks the registry up in executive.trees when it runs.
+    monkeypatch.setattr(executive.trees, "default_registry", lambda: STUBS)
 
 
 @pytest.mark.usefixtures("stub_registry")

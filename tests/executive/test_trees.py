@@ -522,9 +522,9 @@ def test_success_criterion_defaults_to_held_and_is_validated(tmp_path: Path) -> 
     path = tmp_path / "t.yaml"
     leaf = "root: {skill: write}\n"
     path.write_text("name: t\n" + leaf)
-    assert load_tree(path, registry=STUBS).success == "held"
+    assert load_tree(path, registry=STUBS).success.name == "held"
     path.write_text("name: t\nsuccess: placed\n" + leaf)
-    assert load_tree(path, registry=STUBS).success == "placed"
+    assert load_tree(path, registry=STUBS).success.name == "placed"
     path.write_text("name: t\nsuccess: lifted\n" + leaf)
     with pytest.raises(TreeValueError) as info:
         load_tree(path, registry=STUBS)

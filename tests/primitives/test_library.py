@@ -27,30 +27,49 @@ def library() -> PrimitiveLibrary:
     return PrimitiveLibrary.load()
 
 
-def test_shipped_library_chooses_by_surface_height(library: PrimitiveLibrary) -> None:
+def test_shipped_library_chooses_by_surface_class(library: PrimitiveLibrary) -> None:
     coffee = library.select(
-        "grasp", PrimitiveContext(surface_height_m=0.42, object_size_m=0.1)
+        "grasp", PrimitiveContext(surface="low", surface_height_m=0.42)
     )
-    dining = library.select("grasp", PrimitiveContext(surface_height_m=0.74))
+    dining = library.select(
+        "grasp", PrimitiveContext(surface="high", surface_height_m=0.74)
+    )
     assert (coffee.name, coffee.rule) == ("grasp_coffee", 0)
     assert (dining.name, dining.rule) == ("grasp_dining", 1)
     assert isinstance(coffee.dmp, DMP) and coffee.skill == "grasp"
-    # Unknown height: the rule testing it does not hold; the default does.
+    # Unknown surface: the rule testing it does not hold; the default does.
     assert library.select("grasp").name == "grasp_dining"
+    assert "surface is low" in library.rules("grasp")[0].describe()
+
+
+def test_a_surface_rule_is_not_an_unconditional_one(tmp_path: Path) -> None:
+    for name in ("sideways_grasp_dining.yaml", "sideways_grasp_coffee.yaml"):
+        shutil.copy(SHIPPED / name, tmp_path / name)
+    (tmp_path / "library.yaml").write_text(
+        "schema_version: 1\n"
+        "primitives:\n"
+        "  a: {file: sideways_grasp_coffee.yaml}\n"
+        "  b: {file: sideways_grasp_dining.yaml}\n"
+        "skills:\n"
+        "  grasp:\n"
+        "    - {primitive: a, when: {surface: high}}\n"
+        "    - {primitive: b}\n"
+    )
+    library = PrimitiveLibrary.load(tmp_path / "library.yaml")
+    assert library.select("grasp", PrimitiveContext(surface="high")).name == "a"
+    assert library.select("grasp", PrimitiveContext(surface="low")).name == "b"
 
 
 def test_many_to_many(library: PrimitiveLibrary) -> None:
     assert set(library.skills_using("grasp_dining")) == {"grasp", "place"}
-    place = library.select("place", PrimitiveContext(surface_height_m=0.74))
-    assert (
-        place.dmp
-        is library.select("grasp", PrimitiveContext(surface_height_m=0.74)).dmp
-    )
+    high = PrimitiveContext(surface="high", surface_height_m=0.74)
+    place = library.select("place", high)
+    assert place.dmp is library.select("grasp", high).dmp
     assert len({r.primitive for r in library.rules("grasp")}) == 2
 
 
 def test_the_server_gets_a_position_primitive(library: PrimitiveLibrary) -> None:
-    dmp = library.select("grasp", PrimitiveContext(surface_height_m=0.42)).dmp
+    dmp = library.select("grasp", PrimitiveContext(surface="low")).dmp
     stepper = dmp.subset(("x", "y", "z")).stepper()
     stepper.begin(dmp.start[:3], dmp.goal[:3], dmp.duration_s)
     position, velocity = stepper.step(0.01)

@@ -91,7 +91,7 @@ def test_holds_after_a_pick_up_then_slips_when_released(rig: Rig) -> None:
     assert _check(driver, held) == Status.FAILURE
     failure = assert_fresh_failure(held, driver.sim.time_s)
     assert failure.reason is FailureReason.SLIP
-    assert failure.message.startswith("finger contact forces")
+    assert failure.message.startswith("finger forces")
 
 
 def test_a_closed_empty_gripper_is_a_slip(rig: Rig) -> None:

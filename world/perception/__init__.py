@@ -40,6 +40,7 @@ from world.perception.detection import (
     NotDetected,
     NotDetectedReason,
 )
+from world.perception.faults import PerceptionFaults
 from world.perception.gaze import HeadAngles, head_angles_to_look_at, look_at
 from world.perception.perception import Perception, PerceptionParams
 from world.perception.plane import Plane, PlaneSearch, find_support_plane
@@ -65,6 +66,7 @@ __all__ = (
     "ObjectCandidate",
     "OrientedBox",
     "Perception",
+    "PerceptionFaults",
     "PerceptionParams",
     "Plane",
     "PlaneSearch",

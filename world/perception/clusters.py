@@ -19,9 +19,6 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 from numpy.typing import NDArray
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
-from scipy.spatial import cKDTree
 
 from common import SPEC_CONFIG
 from world.perception.cloud import PointCloud
@@ -170,6 +167,10 @@ def _components(
     mask: NDArray[np.bool_], depth: NDArray[np.float32], jump_m: float
 ) -> list[NDArray[np.intp]]:
     """Connected components of ``mask`` whose neighbours differ by <= ``jump_m``."""
+    # scipy's graph and tree modules cost ~0.3 s to import: only when used.
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
     rows, cols = mask.shape
     index = np.arange(rows * cols).reshape(rows, cols)
     d = depth.astype(np.float64)
@@ -201,6 +202,9 @@ def _merge_close(
     settings: ClusterSettings,
 ) -> list[NDArray[np.intp]]:
     """Join groups whose points come within ``merge_distance_m`` (union-find)."""
+    # scipy's graph and tree modules cost ~0.3 s to import: only when used.
+    from scipy.spatial import cKDTree
+
     if len(groups) < 2 or settings.merge_distance_m <= 0.0:
         return groups
     trees = [cKDTree(points[g]) for g in groups]
@@ -239,6 +243,9 @@ def _absorb_fragments(
     ``fragment_distance_m`` of it in space; the grown component may then take
     further fragments.
     """
+    # scipy's graph and tree modules cost ~0.3 s to import: only when used.
+    from scipy.spatial import cKDTree
+
     if len(groups) < 2 or settings.fragment_fraction <= 0.0:
         return groups
     groups = sorted(groups, key=lambda g: (-g.size, int(g[0])))

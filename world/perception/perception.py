@@ -25,6 +25,7 @@ from world.perception.detection import (
     NotDetected,
     NotDetectedReason,
 )
+from world.perception.faults import PerceptionFaults
 from world.perception.plane import PlaneSearch
 from world.perception.segmentation import ObjectCandidate, Segmentation, segment_cloud
 from world.robot.readings import RGBDFrame
@@ -75,15 +76,20 @@ class Perception:
         params: settings.
         appearance: known objects' appearances; needed to ask for a ``target``
             and to label detections.
+        faults: injected faults applied to every detection (tests and fault
+            campaigns; ``None``: none).
     """
 
     def __init__(
         self,
         params: PerceptionParams = PerceptionParams(),
         appearance: AppearanceModel | None = None,
+        *,
+        faults: PerceptionFaults | None = None,
     ) -> None:
         self._params = params
         self._appearance = appearance
+        self._faults = faults or PerceptionFaults()
 
     @property
     def params(self) -> PerceptionParams:
@@ -95,11 +101,16 @@ class Perception:
         """The appearance model, if any."""
         return self._appearance
 
-    def with_params(self, params: PerceptionParams) -> Perception:
-        """The same perception (same appearance model) with other settings.
+    @property
+    def faults(self) -> PerceptionFaults:
+        """The injected faults (none by default)."""
+        return self._faults
 
-        Subclasses that wrap detection (fault injection, logging) override this so
-        the wrapping survives a skill choosing its own settings.
+    def with_params(self, params: PerceptionParams) -> Perception:
+        """The same perception (appearance model, faults) with other settings.
+
+        Skills derive their own perception from the shared one with this, never
+        by constructing one, so injected faults reach every detection.
 
         Args:
             params: the settings.
@@ -107,7 +118,18 @@ class Perception:
         Returns:
             A new perception.
         """
-        return Perception(params, self._appearance)
+        return Perception(params, self._appearance, faults=self._faults)
+
+    def with_faults(self, faults: PerceptionFaults) -> Perception:
+        """The same perception with these faults injected.
+
+        Args:
+            faults: the faults.
+
+        Returns:
+            A new perception.
+        """
+        return Perception(self._params, self._appearance, faults=faults)
 
     def __repr__(self) -> str:
         known = None if self._appearance is None else len(self._appearance.objects)
@@ -213,7 +235,7 @@ class Perception:
                 n_candidates=len(seg.candidates),
                 table_height_m=table_z,
             )
-        return self._detection(frame, seg, chosen, label, cost)
+        return self._faults.apply(self._detection(frame, seg, chosen, label, cost))
 
     def _choose(
         self, candidates: tuple[ObjectCandidate, ...], target: str | None

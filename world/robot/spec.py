@@ -14,7 +14,9 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
+
+from pydantic import Field
 
 from common import SPEC_CONFIG, configs_dir, line_of, load_yaml, parse_spec
 from world.errors import UnknownNameError, WorldConfigError
@@ -152,6 +154,9 @@ class RobotSpec:
         configurations: named joint configurations (arm, head, gripper joints in
             [m] or [rad]), e.g. ``neutral``, ``go``, ``pregrasp_dining_table``.
         wholebody: the whole-body server's parameters (sigma_l, sigma_h, gains).
+        low_surface_below_m: surfaces lower than this are low [m]: their own
+            pregrasp, base reach and primitives (``skills.surface``); the one
+            place the threshold is written.
     """
 
     __pydantic_config__ = SPEC_CONFIG
@@ -162,6 +167,7 @@ class RobotSpec:
     gripper: GripperSpec
     camera: CameraSpec
     configurations: Mapping[str, Mapping[str, float]]
+    low_surface_below_m: Annotated[float, Field(gt=0.0)]
     wholebody: WholeBodyParams = field(default_factory=WholeBodyParams)
 
     def configuration(self, name: str) -> Mapping[str, float]:
