@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from common.paths import REPO_ROOT
-from primitives import DMP, load_demonstration
+from primitives import DMP, DMPStepper, load_demonstration
 
 N_BASIS = 50
 DT_S = 0.01
@@ -97,7 +97,7 @@ def _compare(
     ours_rollout = _best(lambda: ours.rollout(dt=DT_S), 20)
     trajectory = ours.rollout(dt=DT_S)
     ours_error = _rmse(trajectory.y, truth(trajectory.t), relative)
-    stepper = ours.stepper()
+    stepper = DMPStepper(ours)
 
     def ours_steps() -> None:
         stepper.begin(ours.start, ours.goal, duration)

@@ -20,6 +20,7 @@ from py_trees.behaviour import Behaviour
 from py_trees.common import Access, Status
 from pydantic import Field
 
+from common.timing import whole_steps
 from common.yaml_spec import SPEC_CONFIG
 from executive.errors import LockstepError, RunnerError, TickPeriodError
 from executive.trees.failures import find_failure, fresh_failures
@@ -44,9 +45,6 @@ _TIME_EPS_S = 1e-9
 #: How far the sim may land from ``now + tick period`` after advancing [s]: float
 #: accumulation over one tick's steps is ~1e-13 s; a wrong step count is >= 1e-4 s.
 _LOCKSTEP_TOL_S = 1e-6
-#: Relative slack when checking that the tick period is whole physics steps:
-#: 1 / rate in floating point is off by ~1e-16 relative; a wrong rate by >= 1e-3.
-_PERIOD_RTOL = 1e-9
 
 
 class SimLike(Protocol):
@@ -430,10 +428,8 @@ class Runner:
 
     def _check_period(self) -> None:
         period_s = self._settings.tick_period_s
-        timestep_s = self._sim.timestep_s
-        steps = round(period_s / timestep_s)
-        if steps < 1 or abs(steps * timestep_s - period_s) > _PERIOD_RTOL * period_s:
-            raise TickPeriodError(period_s, timestep_s)
+        if whole_steps(period_s, self._sim.timestep_s) is None:
+            raise TickPeriodError(period_s, self._sim.timestep_s)
 
     def _check_clock(self) -> float:
         sim_s = self._sim.time_s

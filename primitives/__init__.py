@@ -22,6 +22,7 @@ are in the robot's base frame (x forward, y left, z up, metres; angles in radian
 """
 
 from primitives.basis import DEFAULT_ALPHA_X, PAPER_ALPHA_X, BasisFunctions, WidthRule
+from primitives.coupling import CouplingTerm
 from primitives.demonstration import (
     PAPER_DIMS,
     Demonstration,
@@ -50,8 +51,9 @@ from primitives.library import (
     SelectionRule,
     default_library_path,
 )
+from primitives.primitive_file import load_primitive, save_primitive
 from primitives.provenance import Provenance
-from primitives.stepper import DEFAULT_PHASE_STOP_GAIN, CouplingTerm, DMPStepper
+from primitives.stepper import DEFAULT_PHASE_STOP_GAIN, DMPStepper, coupled_rollout
 from primitives.trajectory import Trajectory
 
 __all__ = (
@@ -88,8 +90,11 @@ __all__ = (
     "UnknownNameError",
     "UnsupportedSchemaError",
     "WidthRule",
+    "coupled_rollout",
     "default_library_path",
     "load_demonstration",
+    "load_primitive",
+    "save_primitive",
     "smooth_demonstration",
     "write_trajectory_csv",
 )

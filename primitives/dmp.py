@@ -3,8 +3,9 @@ r"""DMP: a discrete dynamic movement primitive, learned from demonstration.
 One transformation system per dimension (the paper's eq. 1), a shared phase, and a
 forcing term from Gaussian basis functions in the phase (eq. 6, 7), in one of two
 formulations (:mod:`primitives.formulation`). A :class:`DMP` is an immutable model:
-:meth:`DMP.rollout` computes a whole motion, :meth:`DMP.stepper` returns a
-:class:`primitives.stepper.DMPStepper` that a controller advances one step at a time.
+:meth:`DMP.rollout` computes a whole motion; :class:`primitives.stepper.DMPStepper`
+advances it one control step at a time, and :mod:`primitives.primitive_file` reads
+and writes it (both import this module; it imports neither, so there is no cycle).
 
 Without coupling the rollout is exact up to the input's cubic interpolation over a
 step (:mod:`primitives._hold`): relative error ~1e-8 at dt = 10 ms, no Python loop.
@@ -16,8 +17,6 @@ import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -30,9 +29,6 @@ from primitives.formulation import FORMULATIONS, Formulation, forcing_input
 from primitives.learning import LearningOptions, imitate
 from primitives.provenance import Provenance
 from primitives.trajectory import Trajectory
-
-if TYPE_CHECKING:
-    from primitives.stepper import CouplingTerm, DMPStepper
 
 __all__ = (
     "DEFAULT_ALPHA_Y",
@@ -237,9 +233,11 @@ class DMP:
         dt: float | None = None,
         *,
         horizon_s: float | None = None,
-        coupling: CouplingTerm | None = None,
     ) -> Trajectory:
         r"""Compute the whole motion from ``start`` to ``goal``.
+
+        With an external coupling term the motion must be stepped instead:
+        :func:`primitives.stepper.coupled_rollout`.
 
         Args:
             start: start position ``(n_dims,)`` (default: the demonstrated one).
@@ -249,8 +247,6 @@ class DMP:
             dt: sample spacing in [s] (default :data:`DEFAULT_DT_S`).
             horizon_s: how long to compute in [s] (default ``duration``); samples
                 are at ``k * dt`` up to and including ``horizon_s``.
-            coupling: an external coupling acceleration; then the motion is stepped
-                (a Python loop) instead of solved in one pass.
 
         Returns:
             The trajectory, starting at ``t = 0`` at rest.
@@ -266,29 +262,7 @@ class DMP:
             duration_s=self.duration_s if duration is None else duration,
             dt_s=DEFAULT_DT_S if dt is None else dt,
             horizon_s=horizon_s,
-            coupling=coupling,
         )
-
-    def stepper(
-        self,
-        *,
-        coupling: CouplingTerm | None = None,
-        phase_stop_gain: float | None = None,
-    ) -> DMPStepper:
-        r"""Return a stepper for online execution (a ``world`` ``MotionSource``).
-
-        Args:
-            coupling: an external coupling acceleration, called every step.
-            phase_stop_gain: :math:`\alpha_{px}` in [1/unit^2] (default
-                :data:`primitives.stepper.DEFAULT_PHASE_STOP_GAIN`).
-
-        Returns:
-            A stepper; call ``begin(start, goal, duration_s)`` before ``step``.
-        """
-        from primitives.stepper import DEFAULT_PHASE_STOP_GAIN, DMPStepper
-
-        gain = DEFAULT_PHASE_STOP_GAIN if phase_stop_gain is None else phase_stop_gain
-        return DMPStepper(self, coupling=coupling, phase_stop_gain=gain)
 
     def subset(self, dims: Sequence[str]) -> DMP:
         """Return the primitive over some of the dimensions, in the given order.
@@ -326,39 +300,6 @@ class DMP:
         """Return a copy with ``provenance`` replaced."""
         return dataclasses.replace(self, provenance=provenance)
 
-    # ---------------------------------------------------------------------- I/O
-    def save(self, path: str | Path) -> Path:
-        """Write the primitive file (schema version 1; see docs/primitives.md).
-
-        Args:
-            path: the YAML file to write (parent directories are created).
-
-        Returns:
-            The path written.
-        """
-        from primitives.primitive_file import save_primitive
-
-        return save_primitive(self, path)
-
-    @classmethod
-    def load(cls, path: str | Path) -> DMP:
-        """Read and validate a primitive file.
-
-        Args:
-            path: the YAML file.
-
-        Returns:
-            The primitive.
-
-        Raises:
-            PrimitiveFileError: the file is missing, malformed or inconsistent
-                (file, line and the fix in the message).
-            UnsupportedSchemaError: it has another schema version.
-        """
-        from primitives.primitive_file import load_primitive
-
-        return load_primitive(path)
-
     def __repr__(self) -> str:
         return (
             f"DMP(dims={self.dims}, formulation={self.formulation!r}, "
@@ -375,7 +316,6 @@ def rollout(
     duration_s: float,
     dt_s: float,
     horizon_s: float | None = None,
-    coupling: CouplingTerm | None = None,
 ) -> Trajectory:
     r"""Compute a motion of ``dmp`` (see :meth:`DMP.rollout`); pure.
 
@@ -386,7 +326,6 @@ def rollout(
         duration_s: :math:`\tau` in [s], > 0.
         dt_s: sample spacing in [s], > 0.
         horizon_s: computed time in [s] (default ``duration_s``).
-        coupling: external coupling acceleration (forces stepping).
 
     Returns:
         The trajectory.
@@ -407,8 +346,6 @@ def rollout(
             f"at most {_MAX_SAMPLES} are allowed"
         )
     t: NDArray[np.float64] = np.arange(n_steps, dtype=np.float64) * dt
-    if coupling is not None:
-        return _stepped_rollout(dmp, y0=y0, g=g, tau=tau, dt=dt, t=t, coupling=coupling)
     x = phase(t, tau, dmp.alpha_x)
     s, ds_dx = dmp.basis.shape(x, dmp.weights)
     k = dmp.stiffness
@@ -423,29 +360,6 @@ def rollout(
         disc = discretise(k, dmp.alpha_y, tau, dt)
         y, yd = integrate(disc, y0, np.zeros_like(y0), w, wd)
     ydd = (w - k * y - dmp.alpha_y * tau * yd) / tau**2
-    return Trajectory(t=t, y=y, yd=yd, ydd=ydd, dims=dmp.dims)
-
-
-def _stepped_rollout(
-    dmp: DMP,
-    *,
-    y0: NDArray[np.float64],
-    g: NDArray[np.float64],
-    tau: float,
-    dt: float,
-    t: NDArray[np.float64],
-    coupling: CouplingTerm,
-) -> Trajectory:
-    stepper = dmp.stepper(coupling=coupling)
-    stepper.begin(y0, g, tau)
-    y = np.empty((t.size, dmp.n_dims))
-    yd = np.empty_like(y)
-    ydd = np.empty_like(y)
-    y[0], yd[0] = y0, 0.0
-    ydd[0] = stepper.acceleration
-    for k in range(1, t.size):
-        y[k], yd[k] = stepper.step(dt)
-        ydd[k] = stepper.acceleration
     return Trajectory(t=t, y=y, yd=yd, ydd=ydd, dims=dmp.dims)
 
 

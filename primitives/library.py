@@ -40,6 +40,7 @@ from primitives.errors import (
     NoMatchingPrimitiveError,
     UnknownNameError,
 )
+from primitives.primitive_file import load_primitive
 
 __all__ = (
     "CONTEXT_FIELDS",
@@ -268,7 +269,7 @@ class PrimitiveLibrary:
                     fix="Learn it with `lucy primitive learn DEMO.csv --out "
                     f"{file}` or correct the path",
                 )
-            primitives[name] = DMP.load(file)
+            primitives[name] = load_primitive(file)
         rules: dict[str, tuple[SelectionRule, ...]] = {}
         for skill, rule_specs in spec.skills.items():
             skill_line = line_of(data, ("skills", skill))

@@ -26,18 +26,17 @@ an obstacle, Park et al. 2008), held constant over a step.
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from primitives._hold import Discretisation, discretise
+from primitives.coupling import CouplingTerm
+from primitives.dmp import DEFAULT_DT_S, DMP
 from primitives.errors import InvalidArgumentError, MotionNotStartedError
+from primitives.trajectory import Trajectory
 
-if TYPE_CHECKING:
-    from primitives.dmp import DMP
-
-__all__ = ("DEFAULT_PHASE_STOP_GAIN", "CouplingTerm", "DMPStepper")
+__all__ = ("DEFAULT_PHASE_STOP_GAIN", "DMPStepper", "coupled_rollout")
 
 #: :math:`\alpha_{px}` in [1/m^2]: a lag of 3.2 cm halves the phase speed, 10 cm
 #: slows it elevenfold (the server's tracking error is a few millimetres).
@@ -49,22 +48,6 @@ _PHASE_END_SLACK = 1e-9
 
 # Below this normaliser the Gaussians are rescaled before they are summed.
 _UNDERFLOW = 1e-200
-
-
-class CouplingTerm(Protocol):
-    """An external acceleration added to the transformation system."""
-
-    def __call__(
-        self, y: NDArray[np.float64], yd: NDArray[np.float64], phase: float
-    ) -> ArrayLike:
-        """Return the coupling acceleration ``(n_dims,)`` in [unit/s^2].
-
-        Args:
-            y: planned position ``(n_dims,)`` at the start of the step.
-            yd: planned velocity ``(n_dims,)``.
-            phase: the phase in (0, 1].
-        """
-        ...
 
 
 class DMPStepper:
@@ -333,3 +316,51 @@ class DMPStepper:
         else:
             self._a = self._s * span
             self._b = self._ds * span
+
+
+def coupled_rollout(
+    dmp: DMP,
+    coupling: CouplingTerm,
+    *,
+    start: ArrayLike | None = None,
+    goal: ArrayLike | None = None,
+    duration: float | None = None,
+    dt: float | None = None,
+) -> Trajectory:
+    r"""The whole motion with an external coupling term, stepped (a Python loop).
+
+    Without coupling, :meth:`primitives.dmp.DMP.rollout` solves the motion in one
+    pass; the two agree to rounding for a zero coupling.
+
+    Args:
+        dmp: the primitive.
+        coupling: the coupling acceleration, called every step.
+        start: start position ``(n_dims,)`` (default: the demonstrated one).
+        goal: goal position ``(n_dims,)`` (default: the demonstrated one).
+        duration: :math:`\tau` in [s] (default: the demonstrated duration).
+        dt: sample spacing in [s] (default :data:`primitives.dmp.DEFAULT_DT_S`).
+
+    Returns:
+        The trajectory, starting at ``t = 0`` at rest.
+
+    Raises:
+        InvalidArgumentError: a shape is wrong, a value not finite, or a time not
+            positive.
+    """
+    # The uncoupled rollout validates the arguments and gives the time grid.
+    t = dmp.rollout(start, goal, duration, dt).t
+    y0 = dmp.start if start is None else np.asarray(start, dtype=np.float64)
+    g = dmp.goal if goal is None else np.asarray(goal, dtype=np.float64)
+    tau = dmp.duration_s if duration is None else float(duration)
+    step_s = DEFAULT_DT_S if dt is None else float(dt)
+    stepper = DMPStepper(dmp, coupling=coupling)
+    stepper.begin(y0, g, tau)
+    y = np.empty((t.size, dmp.n_dims))
+    yd = np.empty_like(y)
+    ydd = np.empty_like(y)
+    y[0], yd[0] = y0, 0.0
+    ydd[0] = stepper.acceleration
+    for k in range(1, t.size):
+        y[k], yd[k] = stepper.step(step_s)
+        ydd[k] = stepper.acceleration
+    return Trajectory(t=t, y=y, yd=yd, ydd=ydd, dims=dmp.dims)

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from primitives import PrimitiveContext, PrimitiveLibrary
+from primitives import DMPStepper, PrimitiveContext, PrimitiveLibrary
 from primitives.errors import NoMatchingPrimitiveError
 from skills.failure import FailureReason
 from skills.steps import CheckStep, Step
@@ -63,7 +63,7 @@ def choose_motion(
             ).dmp
         except NoMatchingPrimitiveError as exc:
             return str(exc)
-    return dmp.subset(_POSITION).stepper()
+    return DMPStepper(dmp.subset(_POSITION))
 
 
 def no_primitive_plan(message: str) -> tuple[Step, ...]:

@@ -26,12 +26,26 @@ def _tool(name: str) -> str:
     return str(path)
 
 
+#: Stub modules every planted tree has: the packages and the modules the
+#: import-linter contracts name (pyproject.toml).
+STUBS = (
+    "common/__init__.py",
+    "primitives/__init__.py",
+    "world/__init__.py",
+    "world/referee.py",
+    "world/perception/__init__.py",
+    "world/wholebody/__init__.py",
+    "skills/__init__.py",
+    "executive/__init__.py",
+)
+
+
 def _project(tmp_path: Path, files: dict[str, str]) -> Path:
-    """A copy of pyproject.toml plus the five packages as stubs, plus ``files``."""
+    """A copy of pyproject.toml plus the packages as stubs, plus ``files``."""
     shutil.copy(ROOT / "pyproject.toml", tmp_path / "pyproject.toml")
-    for package in ("common", "primitives", "world", "skills", "executive"):
-        (tmp_path / package).mkdir()
-        (tmp_path / package / "__init__.py").write_text(f'"""The {package} stub."""\n')
+    for rel in STUBS:
+        (tmp_path / rel).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / rel).write_text(f'"""The {rel} stub."""\n')
     for rel, text in files.items():
         (tmp_path / rel).write_text(text)
     return tmp_path
@@ -86,3 +100,48 @@ def test_mypy_rejects_type_error(tmp_path: Path, text: str, passes: bool) -> Non
         [_tool("mypy"), "--no-incremental", "--cache-dir", os.devnull], project
     )
     assert (result.returncode == 0) is passes, result.stdout + result.stderr
+
+
+def _imports(module: str, *, in_function: bool = False) -> str:
+    if in_function:
+        body = f"def f() -> None:\n    import {module}  # noqa: F401\n"
+    else:
+        body = f"import {module}\n\n__all__ = ({module.partition('.')[0]!r},)\n"
+    return f'"""Imports {module}."""\n\n{body}'
+
+
+@pytest.mark.parametrize(
+    ("target", "imported", "passes"),
+    [
+        ("skills/reads_truth.py", "world.referee", False),
+        ("world/perception/reads_truth.py", "world.referee", False),
+        ("world/wholebody/reads_truth.py", "world.referee", False),
+        ("skills/senses.py", "world.perception", True),
+        ("executive/judges.py", "world.referee", True),
+    ],
+)
+def test_lint_imports_keeps_ground_truth_from_skills_and_perception(
+    tmp_path: Path, target: str, imported: str, passes: bool
+) -> None:
+    project = _project(tmp_path, {target: _imports(imported)})
+    result = _run([_tool("lint-imports"), "--no-cache"], project)
+    assert (result.returncode == 0) is passes, result.stdout + result.stderr
+    if not passes:
+        assert "BROKEN" in result.stdout and "referee" in result.stdout
+
+
+@pytest.mark.parametrize("circular", [True, False])
+def test_lint_imports_rejects_an_import_circle_in_primitives(
+    tmp_path: Path, circular: bool
+) -> None:
+    # b imports a at the top; a imports b inside a function (a deferred import
+    # hides a circle from Python, not from the gate).
+    files = {
+        "primitives/a.py": _imports("primitives.b", in_function=True)
+        if circular
+        else '"""A."""\n',
+        "primitives/b.py": _imports("primitives.a"),
+    }
+    project = _project(tmp_path, files)
+    result = _run([_tool("lint-imports"), "--no-cache"], project)
+    assert (result.returncode == 0) is not circular, result.stdout + result.stderr

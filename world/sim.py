@@ -23,6 +23,7 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
+from common.timing import whole_steps
 from world.errors import ControllerPeriodError, PlacementError
 from world.joints import ModelIndex
 from world.render import RenderPool
@@ -45,8 +46,6 @@ from world.scene.spec import SceneSpec, load_scene_spec
 
 __all__ = ("Controller", "ResetInfo", "Sim")
 
-#: Relative tolerance when checking that a period is a whole number of steps.
-_PERIOD_RTOL = 1e-9
 #: A contact deeper than this at placement is interpenetration [m].
 _PENETRATION_TOL_M = 1e-4
 
@@ -189,10 +188,8 @@ class Sim:
         Raises:
             ControllerPeriodError: the duration is not a whole number of steps.
         """
-        steps = round(duration_s / self._dt)
-        if steps < 1 or abs(steps * self._dt - duration_s) > _PERIOD_RTOL * max(
-            1.0, abs(duration_s)
-        ):
+        steps = whole_steps(duration_s, self._dt)
+        if steps is None:
             raise ControllerPeriodError(what, duration_s, self._dt)
         return steps
 

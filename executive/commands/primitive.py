@@ -25,6 +25,8 @@ from primitives import (
     Provenance,
     Trajectory,
     load_demonstration,
+    load_primitive,
+    save_primitive,
     write_trajectory_csv,
 )
 
@@ -182,7 +184,7 @@ def _learn(args: argparse.Namespace) -> int:
         learning=LearningOptions(regression=args.regression),
         provenance=provenance,
     )
-    path = dmp.save(args.out)
+    path = save_primitive(dmp, args.out)
     rmse = _reproduction_rmse(dmp, demos)
     print(
         f"wrote {path}: {dmp.formulation}, {dmp.n_basis} basis functions, "
@@ -198,7 +200,7 @@ def _learn(args: argparse.Namespace) -> int:
 
 
 def _rollout(args: argparse.Namespace) -> int:
-    dmp = DMP.load(args.primitive)
+    dmp = load_primitive(args.primitive)
     start = _vector(args.start, dmp, "--start")
     goal = _vector(args.goal, dmp, "--goal")
     for flag, value in (("--duration", args.duration), ("--dt", args.dt)):
@@ -222,7 +224,7 @@ def _plot(args: argparse.Namespace) -> int:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    dmp = DMP.load(args.primitive)
+    dmp = load_primitive(args.primitive)
     paths = (
         args.demo
         if args.demo

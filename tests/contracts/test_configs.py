@@ -22,7 +22,12 @@ from executive.trees.loader import load_tree
 from executive.trees.registry import default_registry
 from executive.trees.spec import SkillSpec, iter_nodes
 from executive.trial.rig import Rig, cached_rig
-from primitives import DMP, PrimitiveLibrary, default_library_path, load_demonstration
+from primitives import (
+    PrimitiveLibrary,
+    default_library_path,
+    load_demonstration,
+    load_primitive,
+)
 from skills.context import SkillContext
 from skills.skill import Skill
 from world import (
@@ -237,7 +242,7 @@ def test_primitive_file_loads(path: Path) -> None:
             dims = library.primitive(name).subset(("x", "y", "z")).n_dims
             assert dims == 3
         return
-    dmp = DMP.load(path)
+    dmp = load_primitive(path)
     assert dmp.n_dims >= 3
 
 

@@ -9,7 +9,7 @@ import pytest
 
 from common.paths import configs_dir
 from executive.cli import main
-from primitives import DMP, load_demonstration
+from primitives import load_demonstration, load_primitive
 
 DEMO = configs_dir() / "demos" / "synthetic" / "grasp_coffee.csv"
 #: The rollout must end at the requested goal within this [m] (one duration:
@@ -27,7 +27,7 @@ def learned(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 def test_learn_writes_a_primitive_with_provenance(learned: Path) -> None:
-    dmp = DMP.load(learned)
+    dmp = load_primitive(learned)
     assert dmp.n_basis == 30 and dmp.formulation == "hoffmann"
     assert dmp.provenance is not None
     assert dmp.provenance.demonstrations == (
@@ -49,7 +49,7 @@ def test_learn_options(tmp_path: Path) -> None:
         "ijspeert",
     ]
     assert main([*args, "--regression", "lwr", "--dims", "x,z", "--frame", "odom"]) == 0
-    dmp = DMP.load(out)
+    dmp = load_primitive(out)
     assert (dmp.formulation, dmp.dims, dmp.frame) == ("ijspeert", ("x", "z"), "odom")
     assert dmp.learning is not None and dmp.learning.regression == "lwr"
 

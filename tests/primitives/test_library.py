@@ -11,6 +11,7 @@ from common.errors import InputError
 from common.paths import configs_dir
 from primitives import (
     DMP,
+    DMPStepper,
     LibraryError,
     NoMatchingPrimitiveError,
     PrimitiveContext,
@@ -70,7 +71,7 @@ def test_many_to_many(library: PrimitiveLibrary) -> None:
 
 def test_the_server_gets_a_position_primitive(library: PrimitiveLibrary) -> None:
     dmp = library.select("grasp", PrimitiveContext(surface="low")).dmp
-    stepper = dmp.subset(("x", "y", "z")).stepper()
+    stepper = DMPStepper(dmp.subset(("x", "y", "z")))
     stepper.begin(dmp.start[:3], dmp.goal[:3], dmp.duration_s)
     position, velocity = stepper.step(0.01)
     assert position.shape == velocity.shape == (3,)

@@ -9,7 +9,14 @@ import pytest
 
 from common.errors import InputError
 from common.paths import configs_dir
-from primitives import DMP, PrimitiveFileError, Provenance, UnsupportedSchemaError
+from primitives import (
+    DMP,
+    PrimitiveFileError,
+    Provenance,
+    UnsupportedSchemaError,
+    load_primitive,
+    save_primitive,
+)
 from tests.primitives.conftest import smooth_demo
 
 
@@ -22,13 +29,13 @@ def saved(tmp_path_factory: pytest.TempPathFactory) -> tuple[DMP, Path]:
         dims=("x", "y", "z", "roll", "pitch", "yaw"),
         provenance=Provenance(demonstrations=("a.csv",), synthetic=True, note="test"),
     )
-    path = dmp.save(tmp_path_factory.mktemp("p") / "p.yaml")
+    path = save_primitive(dmp, tmp_path_factory.mktemp("p") / "p.yaml")
     return dmp, path
 
 
 def test_round_trip_is_exact(saved: tuple[DMP, Path]) -> None:
     dmp, path = saved
-    loaded = DMP.load(path)
+    loaded = load_primitive(path)
     assert loaded.dims == dmp.dims and loaded.formulation == dmp.formulation
     assert np.array_equal(loaded.weights, dmp.weights)
     assert np.array_equal(loaded.basis.widths, dmp.basis.widths)
@@ -55,7 +62,7 @@ def _line_of(path: Path, prefix: str) -> int:
 def test_unknown_schema_version(saved: tuple[DMP, Path], tmp_path: Path) -> None:
     path = _edit(saved[1], tmp_path, "schema_version: 1", "schema_version: 2")
     with pytest.raises(UnsupportedSchemaError) as info:
-        DMP.load(path)
+        load_primitive(path)
     assert isinstance(info.value, InputError)
     assert info.value.found == 2 and info.value.supported == (1,)
     assert info.value.line == _line_of(path, "schema_version")
@@ -90,7 +97,7 @@ def test_invalid_files_name_the_line(
     old, new, prefix, words = case
     path = _edit(saved[1], tmp_path, old, new)
     with pytest.raises(PrimitiveFileError) as info:
-        DMP.load(path)
+        load_primitive(path)
     assert words in str(info.value)
     assert info.value.line == _line_of(path, prefix)
     assert str(path) in str(info.value)
@@ -98,14 +105,14 @@ def test_invalid_files_name_the_line(
 
 def test_missing_file(tmp_path: Path) -> None:
     with pytest.raises(PrimitiveFileError, match="not found"):
-        DMP.load(tmp_path / "none.yaml")
+        load_primitive(tmp_path / "none.yaml")
 
 
 def test_shipped_primitives_load_and_say_they_are_synthetic() -> None:
     files = sorted((configs_dir() / "primitives").glob("grasp_*.yaml"))
     assert len(files) >= 2
     for path in files:
-        dmp = DMP.load(path)
+        dmp = load_primitive(path)
         assert dmp.dims == ("x", "y", "z", "roll", "pitch", "yaw")
         assert dmp.frame == "base_footprint"
         assert dmp.provenance is not None and dmp.provenance.synthetic

@@ -8,7 +8,13 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from primitives import DMP, DMPStepper, InvalidArgumentError, MotionNotStartedError
+from primitives import (
+    DMP,
+    DMPStepper,
+    InvalidArgumentError,
+    MotionNotStartedError,
+    coupled_rollout,
+)
 from tests.primitives.conftest import smooth_demo
 from world.wholebody.motion import MotionSource
 
@@ -38,7 +44,7 @@ def _run(stepper: DMPStepper, dt: float, n: int) -> np.ndarray:
 
 
 def test_is_a_motion_source(position: DMP) -> None:
-    stepper = position.stepper()
+    stepper = DMPStepper(position)
     assert isinstance(stepper, MotionSource)
     assert stepper.n_dims == 3
     assert stepper.phase == 1.0 and not stepper.finished
@@ -55,7 +61,7 @@ def test_stepping_agrees_with_rollout(
 ) -> None:
     goal = position.goal + np.array(shift)
     rollout = position.rollout(position.start, goal, duration=duration, dt=dt)
-    stepper = position.stepper()
+    stepper = DMPStepper(position)
     stepper.begin(position.start, goal, duration)
     planned = [stepper.step(dt) for _ in range(rollout.n_steps - 1)]
     y = np.array([p[0] for p in planned])
@@ -68,7 +74,7 @@ def test_stepping_agrees_with_rollout(
 
 
 def test_phase_decreases_monotonically_in_0_1(position: DMP) -> None:
-    stepper = position.stepper()
+    stepper = DMPStepper(position)
     stepper.begin(position.start, position.goal, 2.0)
     phases = [stepper.phase]
     for _ in range(600):
@@ -79,7 +85,7 @@ def test_phase_decreases_monotonically_in_0_1(position: DMP) -> None:
 
 
 def test_finished_after_the_nominal_duration(position: DMP) -> None:
-    stepper = position.stepper()
+    stepper = DMPStepper(position)
     stepper.begin(position.start, position.goal, 1.0)
     flags = []
     for _ in range(150):
@@ -89,8 +95,8 @@ def test_finished_after_the_nominal_duration(position: DMP) -> None:
 
 
 def test_phase_stops_while_the_robot_lags(position: DMP) -> None:
-    free = position.stepper()
-    held = position.stepper()
+    free = DMPStepper(position)
+    held = DMPStepper(position)
     for s in (free, held):
         s.begin(position.start, position.goal, position.duration_s)
     stuck = position.start.copy()  # the robot does not move at all
@@ -103,8 +109,8 @@ def test_phase_stops_while_the_robot_lags(position: DMP) -> None:
 
 
 def test_phase_runs_freely_when_the_robot_follows(position: DMP) -> None:
-    stepper = position.stepper()
-    reference = position.stepper()
+    stepper = DMPStepper(position)
+    reference = DMPStepper(position)
     for s in (stepper, reference):
         s.begin(position.start, position.goal, position.duration_s)
     executed = position.start
@@ -115,7 +121,7 @@ def test_phase_runs_freely_when_the_robot_follows(position: DMP) -> None:
 
 
 def test_goal_change_keeps_the_motion_continuous(position: DMP) -> None:
-    stepper = position.stepper()
+    stepper = DMPStepper(position)
     stepper.begin(position.start, position.goal, 3.0)
     _run(stepper, 0.01, 100)
     y_before, yd_before = stepper.position, stepper.velocity
@@ -140,7 +146,7 @@ def test_coupling_term_pushes_the_plan(position: DMP) -> None:
         return np.array([0.0, 0.0, 0.5])
 
     free = position.rollout(dt=0.01)
-    pushed = position.rollout(dt=0.01, coupling=push_up)
+    pushed = coupled_rollout(position, push_up, dt=0.01)
     assert len(calls) > 0
     assert np.all(pushed.y[1:, 2] > free.y[1:, 2])
     assert np.allclose(pushed.y[:, :2], free.y[:, :2], atol=1e-12)
@@ -149,12 +155,12 @@ def test_coupling_term_pushes_the_plan(position: DMP) -> None:
         return np.zeros(3)
 
     assert (
-        np.max(np.abs(position.rollout(dt=0.01, coupling=zero).y - free.y)) < STEP_TOL
+        np.max(np.abs(coupled_rollout(position, zero, dt=0.01).y - free.y)) < STEP_TOL
     )
 
 
 def test_restart_with_begin(position: DMP) -> None:
-    stepper = position.stepper()
+    stepper = DMPStepper(position)
     stepper.begin(position.start, position.goal, 2.0)
     first = _run(stepper, 0.01, 50)
     stepper.begin(position.start, position.goal, 2.0)
@@ -163,7 +169,7 @@ def test_restart_with_begin(position: DMP) -> None:
 
 
 def test_misuse_raises(position: DMP) -> None:
-    stepper = position.stepper()
+    stepper = DMPStepper(position)
     with pytest.raises(MotionNotStartedError):
         stepper.step(0.01)
     with pytest.raises(MotionNotStartedError):
@@ -178,4 +184,4 @@ def test_misuse_raises(position: DMP) -> None:
     with pytest.raises(InvalidArgumentError):
         stepper.step(0.01, executed=np.zeros(6))
     with pytest.raises(InvalidArgumentError):
-        position.stepper(phase_stop_gain=-1.0)
+        DMPStepper(position, phase_stop_gain=-1.0)

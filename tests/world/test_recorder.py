@@ -16,7 +16,12 @@ from scipy.spatial.transform import Rotation
 
 from common import REPO_ROOT, configs_dir
 from executive.cli import main
-from primitives import DMP, PrimitiveLibrary, default_library_path, load_demonstration
+from primitives import (
+    PrimitiveLibrary,
+    default_library_path,
+    load_demonstration,
+    load_primitive,
+)
 from world.demonstrator.path import DemonstratorPath
 from world.demonstrator.recorder import record_demonstration
 from world.demonstrator.spec import load_demo_spec
@@ -74,7 +79,7 @@ def _check_chain(name: str, out: Path, tmp: Path) -> None:
     primitive, rollout = tmp / f"{name}.yaml", tmp / f"{name}_rollout.csv"
     assert main(["primitive", "learn", str(out), "--out", str(primitive)]) == 0
     assert main(["primitive", "rollout", str(primitive), "--out", str(rollout)]) == 0
-    dmp = DMP.load(primitive)
+    dmp = load_primitive(primitive)
     assert dmp.provenance is not None and not dmp.provenance.synthetic
     planned = load_demonstration(rollout)
     path = DemonstratorPath(load_demo_spec(DEMOS / f"{name}.yaml").path)

@@ -7,6 +7,7 @@ from collections.abc import Iterator
 import numpy as np
 import pytest
 
+from primitives import DMPStepper
 from world import HSR, Sim
 from world.wholebody.goals import (
     ArmConfigurationGoal,
@@ -251,7 +252,7 @@ def test_follows_a_learned_primitive(at_pregrasp) -> None:
     choice = PrimitiveLibrary.load().select(
         "grasp", PrimitiveContext(surface_height_m=0.74)
     )
-    stepper = choice.dmp.subset(("x", "y", "z")).stepper()
+    stepper = DMPStepper(choice.dmp.subset(("x", "y", "z")))
     goal = np.array([0.55, 0.078, 0.80])
     result = _run(
         sim, server, FollowMotionGoal(motion=stepper, goal_world=goal, duration_s=5.0)

@@ -5,22 +5,18 @@ The stock py_trees ``Selector`` (a fallback).
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from typing import ClassVar
 
 import py_trees
-from py_trees.behaviour import Behaviour
 
-from executive.trees.nodes.composite import parse_memory
-from executive.trees.nodes.context import ParseContext
-from executive.trees.nodes.kind import BuildContext, Location, NodeKind, NodeSpec
+from executive.trees.nodes.composite import MemoryCompositeKind, MemoryCompositeSpec
 
 __all__ = ("SelectorKind", "SelectorSpec")
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
-class SelectorSpec:
+class SelectorSpec(MemoryCompositeSpec):
     """A ``selector``: children in priority order until one does not fail.
 
     Attributes:
@@ -33,32 +29,11 @@ class SelectorSpec:
 
     kind: ClassVar[str] = "selector"
 
-    name: str
-    memory: bool
-    children: tuple[NodeSpec, ...]
-    where: Location
 
-
-class SelectorKind(NodeKind[SelectorSpec]):
+class SelectorKind(MemoryCompositeKind[SelectorSpec]):
     """``selector: NAME`` with ``memory:`` (required) and ``children:``."""
 
     name = SelectorSpec.kind
     keys = ("selector", "memory", "children")
     spec_type = SelectorSpec
-
-    def parse(self, raw: Mapping[str, Any], ctx: ParseContext) -> SelectorSpec:
-        """Parse a selector (see :meth:`NodeKind.parse`)."""
-        name = ctx.name(raw, self.name, default=self.name, line=ctx.where.line)
-        memory = parse_memory(raw, ctx, kind=self.name, name=name)
-        children = ctx.children(raw, kind=self.name, name=name)
-        return SelectorSpec(
-            name=name, memory=memory, children=children, where=ctx.where
-        )
-
-    def build(self, spec: SelectorSpec, builder: BuildContext) -> Behaviour:
-        """Build a py_trees ``Selector`` (see :meth:`NodeKind.build`)."""
-        return py_trees.composites.Selector(
-            name=spec.name,
-            memory=spec.memory,
-            children=[builder.build(child) for child in spec.children],
-        )
+    composite = py_trees.composites.Selector

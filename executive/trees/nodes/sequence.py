@@ -2,22 +2,18 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from typing import ClassVar
 
 import py_trees
-from py_trees.behaviour import Behaviour
 
-from executive.trees.nodes.composite import parse_memory
-from executive.trees.nodes.context import ParseContext
-from executive.trees.nodes.kind import BuildContext, Location, NodeKind, NodeSpec
+from executive.trees.nodes.composite import MemoryCompositeKind, MemoryCompositeSpec
 
 __all__ = ("SequenceKind", "SequenceSpec")
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
-class SequenceSpec:
+class SequenceSpec(MemoryCompositeSpec):
     """A ``sequence``: children in order until one does not succeed.
 
     Attributes:
@@ -30,32 +26,11 @@ class SequenceSpec:
 
     kind: ClassVar[str] = "sequence"
 
-    name: str
-    memory: bool
-    children: tuple[NodeSpec, ...]
-    where: Location
 
-
-class SequenceKind(NodeKind[SequenceSpec]):
+class SequenceKind(MemoryCompositeKind[SequenceSpec]):
     """``sequence: NAME`` with ``memory:`` (required) and ``children:``."""
 
     name = SequenceSpec.kind
     keys = ("sequence", "memory", "children")
     spec_type = SequenceSpec
-
-    def parse(self, raw: Mapping[str, Any], ctx: ParseContext) -> SequenceSpec:
-        """Parse a sequence (see :meth:`NodeKind.parse`)."""
-        name = ctx.name(raw, self.name, default=self.name, line=ctx.where.line)
-        memory = parse_memory(raw, ctx, kind=self.name, name=name)
-        children = ctx.children(raw, kind=self.name, name=name)
-        return SequenceSpec(
-            name=name, memory=memory, children=children, where=ctx.where
-        )
-
-    def build(self, spec: SequenceSpec, builder: BuildContext) -> Behaviour:
-        """Build a py_trees ``Sequence`` (see :meth:`NodeKind.build`)."""
-        return py_trees.composites.Sequence(
-            name=spec.name,
-            memory=spec.memory,
-            children=[builder.build(child) for child in spec.children],
-        )
+    composite = py_trees.composites.Sequence
