@@ -1,14 +1,18 @@
-"""Shared fixtures: a clean py_trees blackboard for every test."""
+"""Shared fixtures: a clean py_trees blackboard for every test; the skills' rig."""
 
 from __future__ import annotations
 
 import os
 from collections.abc import Iterator
+from typing import TYPE_CHECKING
 
 import py_trees
 import pytest
 
 os.environ.setdefault("MUJOCO_GL", "egl")
+
+if TYPE_CHECKING:
+    from executive.trial.rig import Rig
 
 
 @pytest.fixture(autouse=True)
@@ -17,3 +21,14 @@ def clear_blackboard() -> Iterator[None]:
     py_trees.blackboard.Blackboard.clear()
     yield
     py_trees.blackboard.Blackboard.clear()
+
+
+@pytest.fixture(scope="module")
+def rig() -> Rig:
+    """The process's cached rig the skill tests drive: the dining table with the
+    noodle box (tests/skills/robot_rig.py: SCENE, OBJECT). Built once per process.
+    """
+    from executive.trial.rig import cached_rig
+    from tests.skills.robot_rig import OBJECT, SCENE
+
+    return cached_rig(SCENE, OBJECT)

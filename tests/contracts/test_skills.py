@@ -10,7 +10,7 @@ reason) and ``stop(INVALID)`` leaves the robot safe.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 
 import numpy as np
 import py_trees
@@ -30,7 +30,6 @@ from tests.skills.robot_rig import (
     SkillDriver,
     assert_fresh_failure,
     assert_left_safe,
-    module_rig,
     robot_motion,
 )
 from world.wholebody.goals import GoalState
@@ -109,11 +108,6 @@ def test_every_input_key_has_a_contract_value() -> None:
 
 
 # ---------------------------------------------------------- on the robot
-
-
-@pytest.fixture(scope="module")
-def rig() -> Iterator[Rig]:
-    yield from module_rig()
 
 
 @pytest.mark.parametrize("name", NAMES)

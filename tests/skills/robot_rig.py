@@ -14,7 +14,6 @@ after ``stop(INVALID)`` the server has no active goal and, within
 from __future__ import annotations
 
 import textwrap
-from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -31,7 +30,7 @@ from executive.runner import SimClock
 from executive.trees.builder import build_tree
 from executive.trees.loader import load_tree
 from executive.trees.registry import default_registry
-from executive.trial.rig import Rig, cached_rig
+from executive.trial.rig import Rig
 from skills.context import RobotHandles, SkillContext
 from skills.failure import Failure
 from skills.keys import TARGET_POSE
@@ -247,11 +246,6 @@ def preempt_while_moving(
         raise AssertionError(f"{node!r} never moved the robot in {max_ticks} ticks")
     node.stop(Status.INVALID)
     assert node.status == Status.INVALID
-
-
-def module_rig() -> Iterator[Rig]:
-    """Body of a module-scoped rig fixture: the process's cached rig."""
-    yield cached_rig(SCENE, OBJECT)
 
 
 # ------------------------------------------------------------ tree files

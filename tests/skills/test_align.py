@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -30,7 +29,6 @@ from tests.skills.robot_rig import (
     assert_left_safe,
     assert_param_error,
     load_one_skill,
-    module_rig,
     one_skill_tree,
     preempt_while_moving,
     robot_motion,
@@ -45,11 +43,6 @@ NEAR_EDGE_X_M = 0.45
 POSITION_TOL_M = 0.011
 #: Heading tolerance of the base goal (1 degree in skills/align.py) [rad].
 HEADING_TOL_RAD = math.radians(1.0)
-
-
-@pytest.fixture(scope="module")
-def rig() -> Iterator[Rig]:
-    yield from module_rig()
 
 
 def _target(x_m: float, y_m: float, *, table_m: float = 0.74) -> Target:

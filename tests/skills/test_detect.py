@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -24,7 +23,6 @@ from tests.skills.robot_rig import (
     assert_left_safe,
     assert_param_error,
     load_one_skill,
-    module_rig,
     one_skill_tree,
 )
 
@@ -46,11 +44,6 @@ EXTENT_TOL_M = 0.01
 EQ8_SLACK_M = 0.01
 #: The near-edge point seen from the start pose [m] (measured < 1 mm).
 EDGE_TOL_M = 0.01
-
-
-@pytest.fixture(scope="module")
-def rig() -> Iterator[Rig]:
-    yield from module_rig()
 
 
 def _target_on_blackboard() -> bool:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -32,7 +31,6 @@ from tests.skills.robot_rig import (
     assert_left_safe,
     assert_param_error,
     load_one_skill,
-    module_rig,
     one_skill_tree,
     preempt_while_moving,
     set_target,
@@ -44,11 +42,6 @@ BOX_ACROSS_M = 0.10
 PAD_SINK_M = 0.01
 #: The phases of a grasp, in order (skills/grasp.py).
 PHASES = ["open", "approach", "insert", "close", "verify grip"]
-
-
-@pytest.fixture(scope="module")
-def rig() -> Iterator[Rig]:
-    yield from module_rig()
 
 
 def _ready_to_grasp(driver: SkillDriver) -> None:

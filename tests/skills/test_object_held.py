@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from pathlib import Path
 
 import py_trees
@@ -24,18 +23,12 @@ from tests.skills.robot_rig import (
     assert_left_safe,
     assert_param_error,
     load_one_skill,
-    module_rig,
     one_skill_tree,
     pick_up,
 )
 
 #: How long the open gripper is given to let the box go [s] (it opens in < 1 s).
 RELEASE_S = 1.5
-
-
-@pytest.fixture(scope="module")
-def rig() -> Iterator[Rig]:
-    yield from module_rig()
 
 
 def _grasp_width(value: float) -> None:

@@ -4,7 +4,6 @@ lying, finds an empty hand before opening it, preempts safely while carrying."""
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -35,7 +34,6 @@ from tests.skills.robot_rig import (
     assert_left_safe,
     assert_param_error,
     load_one_skill,
-    module_rig,
     one_skill_tree,
     preempt_while_moving,
 )
@@ -68,11 +66,6 @@ TOPPLED_DEG = 60.0
 DROP_M = 0.15
 #: The bottle: a tall object on a narrow footprint.
 BOTTLE = "shampoo_bottle"
-
-
-@pytest.fixture(scope="module")
-def rig() -> Iterator[Rig]:
-    yield from module_rig()
 
 
 def _carry(driver: SkillDriver) -> Target:

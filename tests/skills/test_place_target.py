@@ -4,7 +4,6 @@ table, the moved footprint checked in the detection frame, a parent's reset."""
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -26,7 +25,6 @@ from tests.skills.robot_rig import (
     assert_fresh_failure,
     assert_param_error,
     load_one_skill,
-    module_rig,
     one_skill_tree,
     robot_motion,
 )
@@ -42,11 +40,6 @@ BASE_TOLERANCE_M = 0.01
 BASE_TOLERANCE_RAD = 0.02
 #: "Still": nothing of the robot moves faster than this [m/s or rad/s].
 STILL_SPEED = 0.01
-
-
-@pytest.fixture(scope="module")
-def rig() -> Iterator[Rig]:
-    yield from module_rig()
 
 
 def _detected(rig: Rig) -> tuple[SkillDriver, Target]:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -22,7 +21,6 @@ from tests.skills.robot_rig import (
     assert_left_safe,
     assert_param_error,
     load_one_skill,
-    module_rig,
     one_skill_tree,
     preempt_while_moving,
     set_target,
@@ -37,11 +35,6 @@ JOINT_TOL = 0.012
 #: start, so the low configuration's hand (0.53 m ahead at 0.62 m) stays clear of
 #: the dining table's edge at 0.45 m [m].
 CLEAR_OF_TABLE_X_M = -0.3
-
-
-@pytest.fixture(scope="module")
-def rig() -> Iterator[Rig]:
-    yield from module_rig()
 
 
 def _target(table_m: float) -> Target:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -24,7 +23,6 @@ from tests.skills.robot_rig import (
     assert_left_safe,
     assert_param_error,
     load_one_skill,
-    module_rig,
     one_skill_tree,
     preempt_while_moving,
     set_target,
@@ -37,11 +35,6 @@ LIFT_TOL_M = 0.011
 BASE_TOL_M = 0.011
 #: Joints end within the configuration goal's tolerance (0.01) plus settling.
 JOINT_TOL = 0.012
-
-
-@pytest.fixture(scope="module")
-def rig() -> Iterator[Rig]:
-    yield from module_rig()
 
 
 def _at_pregrasp(rig: Rig) -> SkillDriver:

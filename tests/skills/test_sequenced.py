@@ -6,7 +6,7 @@ real robot checks the same in lockstep with the Sim.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Sequence
 from typing import Any, cast
 
 import pytest
@@ -26,7 +26,6 @@ from tests.skills.robot_rig import (
     SkillDriver,
     assert_fresh_failure,
     assert_left_safe,
-    module_rig,
     preempt_while_moving,
 )
 from world.wholebody.goals import ArmConfigurationGoal
@@ -271,11 +270,6 @@ def test_subclasses_may_not_override_the_template() -> None:
 
 
 # ---------------------------------------------------------- on the real robot
-
-
-@pytest.fixture(scope="module")
-def rig() -> Iterator[Rig]:
-    yield from module_rig()
 
 
 class OpenReachCheck(SequencedSkill[NoParams]):

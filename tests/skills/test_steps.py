@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from typing import Any, cast
 
 import numpy as np
@@ -12,7 +11,7 @@ from executive.trial.rig import Rig
 from skills.failure import FailureReason
 from skills.steps import RUNNING, CheckStep, GoalStep, StepStatus, WaitStep
 from tests.skills.fake_robot import FakeServer, fake_robot
-from tests.skills.robot_rig import TICK_S, SkillDriver, module_rig
+from tests.skills.robot_rig import TICK_S, SkillDriver
 from world.wholebody.goals import (
     ArmConfigurationGoal,
     GoalState,
@@ -201,11 +200,6 @@ def test_check_step_passes_and_fails_with_its_reason() -> None:
 
 
 # ---------------------------------------------------------- on the real robot
-
-
-@pytest.fixture(scope="module")
-def rig() -> Iterator[Rig]:
-    yield from module_rig()
 
 
 def _poll_until_done(driver: SkillDriver, step: Any, max_s: float) -> StepStatus:
