@@ -3,9 +3,10 @@
 ``spec`` (campaign files and the trials they plan), ``run`` (:func:`run_campaign`
 on a process pool or Ray), ``results`` (``trials.jsonl``, appended per trial),
 ``worker`` (the trial function workers run), ``report`` (report.md with tables and
-plots).
+plots), ``compare`` (two campaigns on the same seeds, paired).
 """
 
+from executive.campaign.compare import PairedCell, PairedComparison, compare_campaigns
 from executive.campaign.report import (
     CellStats,
     Interval,
@@ -18,6 +19,7 @@ from executive.campaign.results import (
     ResultStore,
     TrialResult,
     read_results,
+    results_file,
 )
 from executive.campaign.run import Backend, CampaignSummary, TrialFn, run_campaign
 from executive.campaign.spec import (
@@ -37,15 +39,19 @@ __all__ = (
     "CampaignSummary",
     "CellStats",
     "Interval",
+    "PairedCell",
+    "PairedComparison",
     "ResultStore",
     "RrdPolicy",
     "TrialFn",
     "TrialResult",
+    "compare_campaigns",
     "load_campaign",
     "plan_trials",
     "read_results",
     "recording_path",
     "resolve_task",
+    "results_file",
     "run_campaign",
     "run_campaign_trial",
     "summarise",

@@ -21,7 +21,13 @@ from typing import Any
 
 import numpy as np
 
-from executive.campaign.results import RESULTS_FILE, TrialResult, read_results
+from executive.campaign.compare import PairedComparison, compare_campaigns
+from executive.campaign.results import (
+    RESULTS_FILE,
+    TrialResult,
+    read_results,
+    results_file,
+)
 from executive.campaign.spec import CampaignSpec
 from executive.trial.judge import outcome_class
 from executive.trial.record import TrialError, TrialRecord
@@ -29,6 +35,7 @@ from executive.trial.record import TrialError, TrialRecord
 __all__ = (
     "CellStats",
     "Interval",
+    "comparison_lines",
     "summarise",
     "wilson_interval",
     "write_report",
@@ -157,8 +164,65 @@ def _fmt_reasons(reasons: Mapping[str, int]) -> str:
     return ", ".join(f"{k} x{v}" for k, v in sorted(reasons.items())) or "-"
 
 
+def comparison_lines(
+    comparison: PairedComparison, *, label_a: str, label_b: str
+) -> list[str]:
+    """The report section of a paired comparison (Markdown lines).
+
+    Args:
+        comparison: from :func:`executive.campaign.compare.compare_campaigns`.
+        label_a: how the section names campaign A (this one).
+        label_b: how it names campaign B (the other).
+    """
+    total = comparison.total
+    lines = [f"## Paired comparison: {label_a} against {label_b}", ""]
+    lines.append(
+        f"{total.pairs} trials on the same seeds. Successes (referee): {label_a} "
+        f"{total.successes_a}, {label_b} {total.successes_b}. Discordant pairs: "
+        f"{total.only_a} succeed only in {label_a}, {total.only_b} only in "
+        f"{label_b}; exact McNemar test (two-sided binomial test on the "
+        f"discordant pairs, scipy): p = {total.mcnemar_p():.3g}."
+    )
+    lines.append("")
+    changed = [(k, c) for k, c in comparison.cells.items() if c.discordant]
+    if changed:
+        lines.append(
+            f"| object | scene | {label_a} | {label_b} | only {label_a} "
+            f"| only {label_b} | p |"
+        )
+        lines.append("| --- | --- | --- | --- | --- | --- | --- |")
+        for (obj, scene), cell in changed:
+            lines.append(
+                f"| {obj} | {scene} | {cell.successes_a} / {cell.pairs} | "
+                f"{cell.successes_b} / {cell.pairs} | {cell.only_a} | {cell.only_b} "
+                f"| {cell.mcnemar_p():.3g} |"
+            )
+        lines.append("")
+        lines.append(
+            "Cells not listed had the same outcome in both campaigns on every seed. "
+            "Per-cell p-values are for reading, not for a verdict: with ten pairs a "
+            "cell needs at least six discordant pairs, all one way, to reach p < 0.05."
+        )
+    else:
+        lines.append("Every pair had the same outcome in both campaigns.")
+    for what, ids in (
+        (f"only in {label_a} (or an error in {label_b})", comparison.unpaired_a),
+        (f"only in {label_b} (or an error in {label_a})", comparison.unpaired_b),
+        ("with different seeds (not compared)", comparison.seed_mismatches),
+    ):
+        if ids:
+            lines.append("")
+            lines.append(f"Trials {what}: {', '.join(f'`{i}`' for i in ids)}.")
+    lines.append("")
+    return lines
+
+
 def write_report(
-    out_dir: str | Path, spec: CampaignSpec | None = None, *, plots: bool = True
+    out_dir: str | Path,
+    spec: CampaignSpec | None = None,
+    *,
+    plots: bool = True,
+    against: str | Path | None = None,
 ) -> Path:
     """Write ``report.md`` (and PNG plots) for a campaign directory.
 
@@ -167,12 +231,14 @@ def write_report(
         spec: the campaign (for the order of rows and the reference numbers);
             without it the rows come from the results.
         plots: also write ``success_heatmap.png`` and ``paths.png``.
+        against: another campaign directory on the same seeds: adds the paired
+            comparison (:mod:`executive.campaign.compare`).
 
     Returns:
         The path of ``report.md``.
     """
     out_dir = Path(out_dir)
-    results = read_results(out_dir / RESULTS_FILE)
+    results = read_results(results_file(out_dir) or out_dir / RESULTS_FILE)
     cells = summarise(results)
     objects = list(spec.objects) if spec else sorted({k[0] for k in cells})
     scenes = list(spec.scenes) if spec else sorted({k[1] for k in cells})
@@ -291,6 +357,12 @@ def write_report(
         for error in errors:
             lines.append(f"- `{error.trial_id}`: {error.error_type}: {error.message}")
         lines.append("")
+
+    if against is not None:
+        other = Path(against)
+        other_results = read_results(results_file(other) or other / RESULTS_FILE)
+        comparison = compare_campaigns(results, other_results)
+        lines += comparison_lines(comparison, label_a=title, label_b=other.name)
 
     if plots and results:
         heatmap = _plot_heatmap(

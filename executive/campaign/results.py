@@ -7,26 +7,52 @@ typed records, the last line of a trial id winning (an error later re-run).
 
 from __future__ import annotations
 
+import gzip
 import json
 import os
 from pathlib import Path
 
 from executive.trial.record import TrialError, TrialRecord, record_from_json
 
-__all__ = ("RESULTS_FILE", "ResultStore", "TrialResult", "read_results")
+__all__ = (
+    "RESULTS_FILE",
+    "ResultStore",
+    "TrialResult",
+    "read_results",
+    "results_file",
+)
 
 #: Name of the results file inside the campaign's output directory.
 RESULTS_FILE = "trials.jsonl"
+#: The same, compressed (how docs/results/ ships finished campaigns).
+RESULTS_FILE_GZ = RESULTS_FILE + ".gz"
 
 #: One line of the results file.
 TrialResult = TrialRecord | TrialError
+
+
+def results_file(out_dir: str | Path) -> Path | None:
+    """A campaign directory's results file: ``trials.jsonl``, else its ``.gz``.
+
+    Args:
+        out_dir: the campaign directory.
+
+    Returns:
+        The file, or ``None`` when the directory has neither.
+    """
+    for name in (RESULTS_FILE, RESULTS_FILE_GZ):
+        path = Path(out_dir) / name
+        if path.is_file():
+            return path
+    return None
 
 
 def read_results(path: str | Path) -> list[TrialResult]:
     """Read a ``trials.jsonl`` file, tolerating a last line cut off mid-write.
 
     Args:
-        path: the results file (missing means no results yet).
+        path: the results file (missing means no results yet); a ``.gz`` name is
+            read compressed.
 
     Returns:
         One record per complete line, in file order; for a trial id that appears
@@ -36,7 +62,8 @@ def read_results(path: str | Path) -> list[TrialResult]:
     if not path.exists():
         return []
     latest: dict[str, TrialResult] = {}
-    with path.open(encoding="utf-8") as stream:
+    opener = gzip.open if path.suffix == ".gz" else open
+    with opener(path, "rt", encoding="utf-8") as stream:
         for raw in stream:
             if not raw.endswith("\n"):
                 break  # cut off by an interruption; it will be re-run
