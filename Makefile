@@ -31,7 +31,7 @@ DEMO_OUT := out/demo
 demo: $(STAMP)
 	mkdir -p $(DEMO_OUT)
 	$(BIN)/lucy run configs/tasks/grasp.yaml --scene dining_table --object noodle_box \
-		--seed 0 --rrd $(DEMO_OUT)/noodle_box.rrd --json $(DEMO_OUT)/noodle_box.json \
+		--seed 1 --rrd $(DEMO_OUT)/noodle_box.rrd --json $(DEMO_OUT)/noodle_box.json \
 		--png $(DEMO_OUT)/noodle_box.png
 	@echo "view the recording with: $(BIN)/rerun $(DEMO_OUT)/noodle_box.rrd"
 

@@ -74,13 +74,13 @@ class ResetInfo:
     """What a reset did.
 
     Attributes:
-        seed: the seed.
+        seed: the seed given, or the trial seed a spawned stream came from.
         placement: the object's placement in the table frame.
         attempts: poses sampled until one was free of interpenetration.
         object_position_m: the object's position after settling, (3,) [m].
     """
 
-    seed: int
+    seed: int | None
     placement: ObjectPlacement
     attempts: int
     object_position_m: NDArray[np.float64]
@@ -249,12 +249,16 @@ class Sim:
 
     # ------------------------------------------------------------------ reset
     def reset(
-        self, seed: int, *, placement: ObjectPlacement | None = None
+        self,
+        seed: int | np.random.SeedSequence,
+        *,
+        placement: ObjectPlacement | None = None,
     ) -> ResetInfo:
         """Start a trial: place the object, put the robot at its start, settle.
 
         Args:
-            seed: seeds the placement; the same seed gives the same state.
+            seed: seeds the placement, an int or a spawned stream
+                (``executive.trial.seeds``); the same seed gives the same state.
             placement: use this placement instead of sampling one (still checked
                 for interpenetration and settled).
 
@@ -278,7 +282,12 @@ class Sim:
             if not self._object_penetrates():
                 break
             if placement is not None or attempts >= spec.placement.max_attempts:
-                raise PlacementError(self._scene.obj.name, spec.name, attempts, seed)
+                raise PlacementError(
+                    self._scene.obj.name,
+                    spec.name,
+                    attempts,
+                    _seed_of(seed),
+                )
         settle = self.steps_for(spec.placement.settle_s, "placement.settle_s")
         mujoco.mj_step(m, d, settle)
         d.time = 0.0
@@ -286,7 +295,7 @@ class Sim:
         mujoco.mj_forward(m, d)
         adr = self._index.qpos_adr(self._object_joint)
         info = ResetInfo(
-            seed=seed,
+            seed=_seed_of(seed),
             placement=candidate,
             attempts=attempts,
             object_position_m=d.qpos[adr : adr + 3].copy(),
@@ -431,3 +440,10 @@ class Sim:
         tb: TracebackType | None,
     ) -> None:
         self.close()
+
+
+def _seed_of(seed: int | np.random.SeedSequence) -> int | None:
+    """The int seed behind a reset (a spawned stream's is its parent's)."""
+    if isinstance(seed, int):
+        return seed
+    return seed.entropy if isinstance(seed.entropy, int) else None

@@ -4,7 +4,8 @@
 ``run`` (:func:`run_trial`), ``rig`` (the simulation with the robot, built once per
 scene and object), ``faults`` (where injected faults enter), ``judge`` (the
 referee's verdict after the tree), ``record`` (:class:`TrialRecord`, its JSON
-form). The tick loop itself is :mod:`executive.runner`.
+form), ``seeds`` (one seed, independent streams per consumer). The tick loop
+itself is :mod:`executive.runner`.
 """
 
 from executive.trial.faults import faulty_placement, faulty_robot
@@ -21,6 +22,7 @@ from executive.trial.record import (
 from executive.trial.request import Faults, TrialRequest
 from executive.trial.rig import Rig, build_rig, cached_rig
 from executive.trial.run import load_trial_tree, run_trial
+from executive.trial.seeds import TrialStreams
 
 __all__ = (
     "DetectionCheck",
@@ -32,6 +34,7 @@ __all__ = (
     "TrialJudge",
     "TrialRecord",
     "TrialRequest",
+    "TrialStreams",
     "Verdict",
     "build_rig",
     "cached_rig",

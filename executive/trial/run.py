@@ -18,8 +18,6 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-import numpy as np
-
 from common import REPO_ROOT
 from executive.recording.blueprint import default_blueprint
 from executive.recording.motion_trace import MotionTrace
@@ -36,6 +34,7 @@ from executive.trial.judge import JudgeParams, TrialJudge
 from executive.trial.record import PlacementRecord, TrialRecord
 from executive.trial.request import TrialRequest
 from executive.trial.rig import Rig, cached_rig
+from executive.trial.seeds import TrialStreams
 from skills.context import SkillContext
 
 __all__ = ("load_trial_tree", "run_trial")
@@ -94,12 +93,11 @@ def run_trial(
             f"{request.scene}/{request.object}"
         )
     sim = rig.sim
-    reset = sim.reset(request.seed, placement=faulty_placement(request.faults))
+    streams = TrialStreams.from_seed(request.seed)
+    reset = sim.reset(streams.placement, placement=faulty_placement(request.faults))
     robot = faulty_robot(rig.robot, request.faults)
     root = build_tree(spec, registry)
-    context = SkillContext(
-        clock=SimClock(sim), rng=np.random.default_rng(request.seed), robot=robot
-    )
+    context = SkillContext(clock=SimClock(sim), rng=streams.skills_rng(), robot=robot)
     judge = TrialJudge(robot.hsr, rig.referee, JudgeParams())
     trace = MotionTrace(robot.server)
     observers: list[RunObserver] = [judge, trace]

@@ -38,7 +38,7 @@ OBJECTS = (
     "pringles_can",
 )
 #: Placements where the baseline grasp is known to succeed (the CI cases).
-CI_CASES = (("dining_table", "noodle_box", 0), ("coffee_table", "mug", 0))
+CI_CASES = (("dining_table", "noodle_box", 1), ("coffee_table", "mug", 0))
 
 
 def _trial(scene: str, obj: str, seed: int, **kwargs: object) -> TrialRecord:
@@ -163,7 +163,7 @@ def test_lucy_run_writes_json_rrd_and_picture(tmp_path: Path) -> None:
             "--object",
             "noodle_box",
             "--seed",
-            "0",
+            "1",
             "--json",
             str(out),
             "--rrd",
