@@ -16,12 +16,13 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+import typing
 from collections.abc import Sequence
 
 from common.errors import InputError
 from common.version import __version__
 
-__all__ = ("COMMANDS", "build_parser", "main")
+__all__ = ("COMMANDS", "LucyArgumentParser", "build_parser", "main")
 
 #: Subcommands in the order ``lucy --help`` lists them: name, module, one line.
 COMMANDS: tuple[tuple[str, str, str], ...] = (
@@ -64,6 +65,24 @@ COMMANDS: tuple[tuple[str, str, str], ...] = (
 )
 
 
+class LucyArgumentParser(argparse.ArgumentParser):
+    """An argument parser whose usage errors are one line and exit code 2.
+
+    argparse prints the usage and the error on two or more lines; a flag with a
+    bad value here gives one line naming the flag, the value and the valid range
+    or choices, like every other bad input of ``lucy``.
+    """
+
+    def error(self, message: str) -> typing.NoReturn:
+        """Print ``message`` as one line and exit with code 2.
+
+        Args:
+            message: argparse's message.
+        """
+        one_line = " ".join(message.split())
+        self.exit(2, f"{self.prog}: error: {one_line} (see {self.prog} --help)\n")
+
+
 def build_parser(only: str | None = None) -> argparse.ArgumentParser:
     """Build the argument parser.
 
@@ -75,7 +94,7 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
     Returns:
         The top-level parser; the registered subcommand sets ``func``.
     """
-    parser = argparse.ArgumentParser(
+    parser = LucyArgumentParser(
         prog="lucy",
         description=(
             "Lucy: domestic mobile manipulation on a simulated Toyota HSR with "
@@ -83,7 +102,9 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
         ),
     )
     parser.add_argument("--version", action="version", version=f"lucy {__version__}")
-    subparsers = parser.add_subparsers(title="commands", metavar="COMMAND")
+    subparsers = parser.add_subparsers(
+        title="commands", metavar="COMMAND", parser_class=LucyArgumentParser
+    )
     subparsers.required = True
     for name, module, help in COMMANDS:
         if only is None or name == only:

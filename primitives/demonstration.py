@@ -269,6 +269,11 @@ def _check_header(header: list[str], path: Path, line: int) -> None:
         seen.add(name)
 
 
+#: The largest magnitude of any demonstration value [m, rad or s]: a room is a few
+#: metres, a recording minutes; 1e300 would overflow the smoothing spline.
+_MAX_VALUE = 1e5
+
+
 def _parse_value(text: str, column: str, path: Path, line: int) -> float:
     try:
         value = float(text)
@@ -285,6 +290,14 @@ def _parse_value(text: str, column: str, path: Path, line: int) -> float:
             source=path,
             line=line,
             fix="Drop the sample or re-record it (the tracker lost the board?)",
+        )
+    if abs(value) > _MAX_VALUE:
+        raise DemonstrationError(
+            f"column {column!r} is {text}, beyond +-{_MAX_VALUE:g} (positions are "
+            "in metres, angles in radians, times in seconds)",
+            source=path,
+            line=line,
+            fix="Check the units of the file",
         )
     return value
 

@@ -46,6 +46,18 @@ from primitives.provenance import Provenance
 
 __all__ = ("SCHEMA_VERSION", "load_primitive", "save_primitive")
 
+#: The largest magnitude each part of a primitive file may hold: far beyond any
+#: learned primitive (weights ~1e3, positions ~1 m), far below a float's overflow in
+#: a rollout.
+_LIMITS: dict[str, float] = {
+    "duration_s": 1e4,
+    "start": 1e3,
+    "goal": 1e3,
+    "parameters": 1e6,
+    "basis": 1e6,
+    "weights": 1e9,
+}
+
 #: The primitive-file schema this Lucy writes and reads.
 SCHEMA_VERSION: int = 1
 
@@ -203,6 +215,14 @@ def _check(spec: _PrimitiveSpec, data: Any, path: Path) -> None:
     for loc, values in numbers:
         if not all(math.isfinite(v) for v in values):
             raise fail(f"{'.'.join(map(str, loc))} is not finite", loc, "Re-learn it")
+        limit = _LIMITS.get(str(loc[0]), _LIMITS["parameters"])
+        if any(abs(v) > limit for v in values):
+            raise fail(
+                f"{'.'.join(map(str, loc))} holds a value beyond +-{limit:g} (a "
+                "rollout would overflow)",
+                loc,
+                "Re-learn it",
+            )
     positive = {
         ("duration_s",): spec.duration_s,
         ("parameters", "alpha_x"): spec.parameters.alpha_x,

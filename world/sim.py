@@ -24,7 +24,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from common.timing import whole_steps
-from world.errors import ControllerPeriodError, PlacementError
+from world.errors import ControllerPeriodError, PlacementError, WorldConfigError
 from world.joints import ModelIndex
 from world.render import RenderPool
 from world.robot.names import (
@@ -133,7 +133,17 @@ class Sim:
         scene_spec = scene if isinstance(scene, SceneSpec) else load_scene_spec(scene)
         obj_spec = obj if isinstance(obj, ObjectSpec) else load_object_spec(obj)
         robot_spec = robot if isinstance(robot, RobotSpec) else load_robot_spec(robot)
-        return cls(build_scene(scene_spec, obj_spec, robot_spec))
+        try:
+            return cls(build_scene(scene_spec, obj_spec, robot_spec))
+        except WorldConfigError as exc:
+            if exc.source is not None:
+                raise
+            # MuJoCo names no file: name the inputs the model was built from.
+            files = [str(x) for x in (scene, obj) if isinstance(x, (str, Path))]
+            raise WorldConfigError(
+                f"{exc.problem} (built from {' and '.join(files) or 'specs'})",
+                fix=exc.fix,
+            ) from None
 
     # ----------------------------------------------------------------- access
     @property

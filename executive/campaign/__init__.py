@@ -7,6 +7,7 @@ plots), ``compare`` (two campaigns on the same seeds, paired).
 """
 
 from executive.campaign.compare import PairedCell, PairedComparison, compare_campaigns
+from executive.campaign.lock import CampaignLock
 from executive.campaign.report import (
     CellStats,
     Interval,
@@ -16,9 +17,11 @@ from executive.campaign.report import (
 )
 from executive.campaign.results import (
     RESULTS_FILE,
+    ResultsRead,
     ResultStore,
     TrialResult,
     read_results,
+    read_results_checked,
     results_file,
 )
 from executive.campaign.run import Backend, CampaignSummary, TrialFn, run_campaign
@@ -30,11 +33,13 @@ from executive.campaign.spec import (
     recording_path,
     resolve_task,
 )
+from executive.campaign.validate import validate_campaign
 from executive.campaign.worker import run_campaign_trial
 
 __all__ = (
     "RESULTS_FILE",
     "Backend",
+    "CampaignLock",
     "CampaignSpec",
     "CampaignSummary",
     "CellStats",
@@ -42,6 +47,7 @@ __all__ = (
     "PairedCell",
     "PairedComparison",
     "ResultStore",
+    "ResultsRead",
     "RrdPolicy",
     "TrialFn",
     "TrialResult",
@@ -49,12 +55,14 @@ __all__ = (
     "load_campaign",
     "plan_trials",
     "read_results",
+    "read_results_checked",
     "recording_path",
     "resolve_task",
     "results_file",
     "run_campaign",
     "run_campaign_trial",
     "summarise",
+    "validate_campaign",
     "wilson_interval",
     "write_report",
 )

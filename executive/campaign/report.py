@@ -26,6 +26,7 @@ from executive.campaign.results import (
     RESULTS_FILE,
     TrialResult,
     read_results,
+    read_results_checked,
     results_file,
 )
 from executive.campaign.spec import CampaignSpec
@@ -238,7 +239,8 @@ def write_report(
         The path of ``report.md``.
     """
     out_dir = Path(out_dir)
-    results = read_results(results_file(out_dir) or out_dir / RESULTS_FILE)
+    read = read_results_checked(results_file(out_dir) or out_dir / RESULTS_FILE)
+    results = list(read.records)
     cells = summarise(results)
     objects = list(spec.objects) if spec else sorted({k[0] for k in cells})
     scenes = list(spec.scenes) if spec else sorted({k[1] for k in cells})
@@ -256,6 +258,12 @@ def write_report(
         "truth: the object is held after the retreat and the robot did not hit the "
         "table hard), as in the paper."
     )
+    if read.damaged:
+        lines.append(
+            f"{len(read.damaged)} damaged line(s) of {RESULTS_FILE} skipped (line "
+            f"{', '.join(map(str, read.damaged))}); `lucy campaign` runs their "
+            "trials again."
+        )
     lines.append("")
     header = ["object"]
     for scene in scenes:

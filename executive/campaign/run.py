@@ -22,6 +22,7 @@ from typing import Literal
 from tqdm import tqdm
 
 from common import InputError
+from executive.campaign.lock import CampaignLock
 from executive.campaign.results import RESULTS_FILE, ResultStore, TrialResult
 from executive.trial.record import TrialError
 from executive.trial.request import TrialRequest
@@ -48,6 +49,8 @@ class CampaignSummary:
         errors: trials of this call that ended with an error.
         wall_time_s: wall time of this call [s].
         results_path: the ``trials.jsonl`` file.
+        damaged_lines: lines of the results file that were not records (moved
+            to ``trials.damaged.jsonl``; their trials ran again).
     """
 
     total: int
@@ -56,6 +59,7 @@ class CampaignSummary:
     errors: int
     wall_time_s: float
     results_path: Path
+    damaged_lines: tuple[int, ...] = ()
 
 
 def _error(
@@ -125,7 +129,8 @@ def run_campaign(
         What this call did.
 
     Raises:
-        InputError: bad worker count, or Ray requested but not installed.
+        InputError: bad worker count, Ray requested but not installed, or another
+            campaign running into ``out_dir`` (:class:`CampaignLock`).
     """
     if workers < 1:
         raise InputError(f"--workers must be at least 1, got {workers}")
@@ -133,6 +138,28 @@ def run_campaign(
     ids = [t.trial_id for t in all_trials]
     if len(set(ids)) != len(ids):
         raise InputError("the campaign has duplicate trial ids")
+    with CampaignLock(out_dir):
+        return _run_locked(
+            all_trials,
+            out_dir,
+            trial_fn=trial_fn,
+            workers=workers,
+            backend=backend,
+            address=address,
+            progress=progress,
+        )
+
+
+def _run_locked(
+    all_trials: list[TrialRequest],
+    out_dir: str | Path,
+    *,
+    trial_fn: TrialFn,
+    workers: int,
+    backend: Backend,
+    address: str | None,
+    progress: bool,
+) -> CampaignSummary:
     store = ResultStore(Path(out_dir) / RESULTS_FILE)
     pending = [t for t in all_trials if t.trial_id not in store.finished]
     skipped = len(all_trials) - len(pending)
@@ -176,6 +203,7 @@ def run_campaign(
         errors=errors,
         wall_time_s=time.perf_counter() - start,
         results_path=store.path,
+        damaged_lines=store.damaged,
     )
 
 

@@ -15,7 +15,8 @@ from typing import Annotated, Literal
 
 from pydantic import Field
 
-from common import SPEC_CONFIG, ConfigError, load_yaml, parse_spec
+from common import SPEC_CONFIG, ConfigError, line_of, load_yaml, parse_spec
+from common.limits import MAX_SEED
 from common.paths import configs_dir
 from executive.trial.request import TrialRequest
 
@@ -58,9 +59,13 @@ class CampaignSpec:
     args: dict[str, str | int | float | bool] = field(default_factory=dict)
     scenes: Annotated[tuple[str, ...], Field(min_length=1)]
     objects: Annotated[tuple[str, ...], Field(min_length=1)]
-    seeds: Annotated[tuple[int, ...], Field(min_length=1)]
-    max_sim_time_s: Annotated[float, Field(gt=0.0)] = 120.0
-    reference: dict[str, dict[str, int]] = field(default_factory=dict)
+    seeds: Annotated[
+        tuple[Annotated[int, Field(ge=0, le=MAX_SEED)], ...], Field(min_length=1)
+    ]
+    max_sim_time_s: Annotated[float, Field(gt=0.0, le=3600.0)] = 120.0
+    reference: dict[str, dict[str, Annotated[int, Field(ge=0)]]] = field(
+        default_factory=dict
+    )
     reference_trials: Annotated[int, Field(ge=1)] = 10
     reference_label: str = "paper"
 
@@ -78,7 +83,19 @@ def load_campaign(path: str | Path) -> CampaignSpec:
         ConfigError: the file is missing or does not match the schema.
     """
     data = load_yaml(path, what="campaign file")
-    return parse_spec(CampaignSpec, data, source=path, what="campaign")
+    spec = parse_spec(CampaignSpec, data, source=path, what="campaign")
+    for key in ("scenes", "objects", "seeds"):
+        seen: set[object] = set()
+        for index, value in enumerate(getattr(spec, key)):
+            if value in seen:
+                raise ConfigError(
+                    f"{key} lists {value!r} twice",
+                    source=path,
+                    line=line_of(data, (key, index)),
+                    fix="List each once (a campaign's trial ids must be unique)",
+                )
+            seen.add(value)
+    return spec
 
 
 def resolve_task(spec: CampaignSpec, campaign_path: str | Path) -> Path:

@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
 from pathlib import Path
 
 from common.errors import InputError
+from executive.commands.arguments import bounded_int
 
 __all__ = ("register",)
 
@@ -33,7 +35,7 @@ def register(
     parser.add_argument("--out", type=Path, required=True, help="output directory")
     parser.add_argument(
         "--workers",
-        type=int,
+        type=bounded_int(1, 256),
         default=min(2, os.cpu_count() or 1),
         help="parallel workers (default: up to 2)",
     )
@@ -53,10 +55,25 @@ def register(
         help="keep a Rerun recording per trial: none, failed only (default), all",
     )
     parser.add_argument(
-        "--limit", type=int, help="run only the first N trials (a quick look)"
+        "--limit",
+        type=bounded_int(1, 10**7),
+        help="run only the first N trials (a quick look)",
     )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.set_defaults(func=_run)
+
+
+def _check_out(out: Path) -> None:
+    """``--out`` must be a directory Lucy can create or write into."""
+    if out.exists() and not out.is_dir():
+        raise InputError(
+            f"--out {out} is a file, not a directory", fix="Give a directory"
+        )
+    existing = out
+    while not existing.exists():
+        existing = existing.parent
+    if not existing.is_dir() or not os.access(existing, os.W_OK):
+        raise InputError(f"--out {out}: {existing} is not writable")
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -70,14 +87,16 @@ def _run(args: argparse.Namespace) -> int:
         run_campaign_trial,
         write_report,
     )
+    from executive.campaign.validate import validate_campaign
 
-    spec = load_campaign(args.file)
+    _check_out(args.out)
     if args.address is not None and args.backend != "ray":
         raise InputError("--address needs --backend ray")
+    spec = load_campaign(args.file)
+    # Every scene, object and the tree with its arguments, before the first trial.
+    validate_campaign(spec, args.file)
     trials = plan_trials(spec, args.file, out_dir=args.out, rrd_policy=args.rrd)
     if args.limit is not None:
-        if args.limit < 1:
-            raise InputError(f"--limit must be at least 1, got {args.limit}")
         trials = trials[: args.limit]
     summary = run_campaign(
         trials,
@@ -88,6 +107,12 @@ def _run(args: argparse.Namespace) -> int:
         address=args.address,
         progress=not args.no_progress,
     )
+    for line in summary.damaged_lines:
+        print(
+            f"lucy: warning: {summary.results_path}:{line}: damaged line moved to "
+            "trials.damaged.jsonl; its trial was run again",
+            file=sys.stderr,
+        )
     report = write_report(args.out, spec)
     rate = summary.ran / summary.wall_time_s if summary.wall_time_s > 0 else 0.0
     print(

@@ -6,6 +6,7 @@ import argparse
 from pathlib import Path
 
 from common.paths import REPO_ROOT
+from executive.commands.arguments import output_path
 
 __all__ = ("register",)
 
@@ -43,10 +44,10 @@ def register(
         ),
     )
     record.add_argument("spec", type=Path, metavar="DEMO.yaml")
-    record.add_argument("--out", type=Path, required=True, metavar="DEMO.csv")
+    record.add_argument("--out", type=output_path, required=True, metavar="DEMO.csv")
     record.add_argument(
         "--truth",
-        type=Path,
+        type=output_path,
         default=None,
         metavar="TRUE.csv",
         help="also write the demonstrator's true path (simulator ground truth) at "

@@ -14,6 +14,7 @@ from numpy.typing import NDArray
 from common.errors import InputError
 from common.paths import REPO_ROOT
 from common.version import __version__
+from executive.commands.arguments import bounded_float, bounded_int, output_path
 from primitives import (
     DEFAULT_FRAME,
     DEFAULT_N_BASIS,
@@ -63,10 +64,10 @@ def register(
         ),
     )
     learn.add_argument("demos", nargs="+", type=Path, metavar="DEMO.csv")
-    learn.add_argument("--out", type=Path, required=True, metavar="P.yaml")
+    learn.add_argument("--out", type=output_path, required=True, metavar="P.yaml")
     learn.add_argument(
         "--basis",
-        type=int,
+        type=bounded_int(2, 1000),
         default=DEFAULT_N_BASIS,
         metavar="N",
         help=f"basis functions per dimension (default {DEFAULT_N_BASIS})",
@@ -109,11 +110,21 @@ def register(
         ),
     )
     rollout.add_argument("primitive", type=Path, metavar="P.yaml")
-    rollout.add_argument("--out", type=Path, required=True, metavar="TRAJ.csv")
+    rollout.add_argument("--out", type=output_path, required=True, metavar="TRAJ.csv")
     rollout.add_argument("--start", default=None, metavar="V,V,...")
     rollout.add_argument("--goal", default=None, metavar="V,V,...")
-    rollout.add_argument("--duration", type=float, default=None, metavar="S")
-    rollout.add_argument("--dt", type=float, default=None, metavar="S")
+    rollout.add_argument(
+        "--duration",
+        type=bounded_float(0.0, 1e4, low_open=True),
+        default=None,
+        metavar="S",
+    )
+    rollout.add_argument(
+        "--dt",
+        type=bounded_float(0.0, 10.0, low_open=True),
+        default=None,
+        metavar="S",
+    )
     rollout.set_defaults(func=_rollout)
 
     plot = verbs.add_parser(
@@ -126,7 +137,7 @@ def register(
         ),
     )
     plot.add_argument("primitive", type=Path, metavar="P.yaml")
-    plot.add_argument("--out", type=Path, required=True, metavar="FIG.png")
+    plot.add_argument("--out", type=output_path, required=True, metavar="FIG.png")
     plot.add_argument(
         "--demo",
         type=Path,

@@ -6,6 +6,7 @@ import argparse
 from pathlib import Path
 
 from common.errors import InputError
+from executive.commands.arguments import bounded_int, png_path, seed
 
 __all__ = ("register",)
 
@@ -36,15 +37,23 @@ def register(
     parser.add_argument(
         "--object", default="mug", help="object name or YAML path (configs/objects)"
     )
-    parser.add_argument("--seed", type=int, default=0, help="trial seed (placement)")
     parser.add_argument(
-        "--out", type=Path, default=Path("scene.png"), help="PNG file to write"
+        "--seed", type=seed, default=0, help="trial seed (placement), >= 0"
     )
     parser.add_argument(
-        "--width", type=int, default=640, help="width of each view [px]"
+        "--out", type=png_path, default=Path("scene.png"), help="PNG file to write"
     )
     parser.add_argument(
-        "--height", type=int, default=480, help="height of each view [px]"
+        "--width",
+        type=bounded_int(16, 640),
+        default=640,
+        help="width of each view [px], 16-640",
+    )
+    parser.add_argument(
+        "--height",
+        type=bounded_int(16, 480),
+        default=480,
+        help="height of each view [px], 16-480",
     )
     parser.set_defaults(func=_run)
 

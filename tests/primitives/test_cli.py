@@ -115,6 +115,11 @@ def test_bad_input_exits_2(
     learned: Path, tmp_path: Path, args: list[str], capsys: pytest.CaptureFixture[str]
 ) -> None:
     filled = [a.format(p=learned, tmp=tmp_path) for a in args]
-    assert main(["primitive", *filled]) == 2
+    try:
+        code = main(["primitive", *filled])
+    except SystemExit as exc:  # a bad flag value: argparse's one-line error
+        code = int(exc.code or 0)
+    assert code == 2
     err = capsys.readouterr().err
-    assert err.startswith("lucy: error:") and len(err.strip().splitlines()) == 1
+    assert err.startswith("lucy") and " error: " in err
+    assert len(err.strip().splitlines()) == 1

@@ -87,7 +87,7 @@ def test_unknown_schema_version(saved: tuple[DMP, Path], tmp_path: Path) -> None
         ),
         ("n_basis: 50", "n_basis: 40", "  centres", "n_basis is 40"),
         ("duration_s: 5.0", "duration_s: -5.0", "duration_s", "> 0"),
-        ("duration_s: 5.0", "duration_s: .nan", "duration_s", "not finite"),
+        ("duration_s: 5.0", "duration_s: .nan", "duration_s", "finite number"),
         ("  yaw: [", "  yawn: [", "weights", "missing yaw"),
     ],
 )

@@ -217,6 +217,6 @@ def test_params_from_yaml(tmp_path: Path) -> None:
         tmp_path,
         "place_target",
         "margin_m: 0.01\nmin_free_fraction: 0.0",
-        line=PARAMS_LINE,
+        line=PARAMS_LINE + 1,  # the line of the key the check names
         mentions="min_free_fraction",
     )

@@ -13,6 +13,7 @@ Orientations are written as ``rpy_deg``: extrinsic x-y-z Euler angles in degrees
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
@@ -21,6 +22,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from common import SPEC_CONFIG, ConfigError, line_of, load_yaml, parse_spec
+from common.errors import UnknownNameError as CommonUnknownNameError
 
 __all__ = (
     "BoardSpec",
@@ -215,7 +217,40 @@ def load_demo_spec(path: str | Path) -> DemoSpec:
     data = load_yaml(path, what="demonstration file")
     spec = parse_spec(DemoSpec, data, source=path, what="demonstration file")
     _check_path(spec, data, path)
+    _check_names(spec, data, path)
     return spec
+
+
+def _check_names(spec: DemoSpec, data: Any, source: Path) -> None:
+    """The scene, object and robot the file names must exist (before recording)."""
+    from world.robot.spec import load_robot_spec
+    from world.scene.objects import load_object_spec
+    from world.scene.spec import load_scene_spec
+
+    loaders: tuple[tuple[str, Callable[[str], object]], ...] = (
+        ("scene", load_scene_spec),
+        ("object", load_object_spec),
+        ("robot", load_robot_spec),
+    )
+    for key, loader in loaders:
+        try:
+            loader(getattr(spec, key))
+        except CommonUnknownNameError as exc:
+            raise ConfigError(
+                f"{key}: unknown {exc.kind} {exc.name!r}",
+                source=source,
+                line=line_of(data, (key,)),
+                choices=exc.available,
+            ) from None
+    physics_hz = 1.0 / load_scene_spec(spec.scene).physics.timestep_s
+    if spec.rate_hz > physics_hz:
+        raise ConfigError(
+            f"rate_hz {spec.rate_hz:g} is above the physics rate {physics_hz:g} Hz "
+            f"of scene {spec.scene!r}",
+            source=source,
+            line=line_of(data, ("rate_hz",)),
+            fix="Lower rate_hz",
+        )
 
 
 def _check_path(spec: DemoSpec, data: Any, source: Path) -> None:

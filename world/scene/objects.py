@@ -14,7 +14,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
+
+from pydantic import Field
 
 from common import SPEC_CONFIG, configs_dir, load_yaml, parse_spec
 from world.errors import UnknownNameError
@@ -35,10 +37,12 @@ __all__ = (
 )
 
 
-def _positive(owner: object, *names: str) -> None:
-    for name in names:
-        if getattr(owner, name) <= 0.0:
-            raise ValueError(f"{name} must be positive")
+#: A length of an object [m]: positive, at most 2 m (the gripper opens 0.137 m).
+_Size = Annotated[float, Field(gt=0.0, le=2.0)]
+#: Boxes around a ring or a cup's wall: at least 6, at most 128 (each is a geom).
+_Segments = Annotated[int, Field(ge=6, le=128)]
+#: A colour channel in [0, 1].
+_Channel = Annotated[float, Field(ge=0.0, le=1.0)]
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -46,11 +50,7 @@ class BoxShape:
     """A box. Attributes: size_m: full extents (x, y, z) [m]."""
 
     __pydantic_config__ = SPEC_CONFIG
-    size_m: tuple[float, float, float]
-
-    def __post_init__(self) -> None:
-        if min(self.size_m) <= 0.0:
-            raise ValueError("size_m must be positive")
+    size_m: tuple[_Size, _Size, _Size]
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -58,11 +58,8 @@ class CylinderShape:
     """A solid cylinder, axis vertical. Attributes: diameter_m, height_m [m]."""
 
     __pydantic_config__ = SPEC_CONFIG
-    diameter_m: float
-    height_m: float
-
-    def __post_init__(self) -> None:
-        _positive(self, "diameter_m", "height_m")
+    diameter_m: _Size
+    height_m: _Size
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -70,10 +67,7 @@ class SphereShape:
     """A solid sphere. Attributes: diameter_m [m]."""
 
     __pydantic_config__ = SPEC_CONFIG
-    diameter_m: float
-
-    def __post_init__(self) -> None:
-        _positive(self, "diameter_m")
+    diameter_m: _Size
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -86,17 +80,14 @@ class TubeShape:
     """
 
     __pydantic_config__ = SPEC_CONFIG
-    outer_diameter_m: float
-    inner_diameter_m: float
-    height_m: float
-    segments: int = 12
+    outer_diameter_m: _Size
+    inner_diameter_m: _Size
+    height_m: _Size
+    segments: _Segments = 12
 
     def __post_init__(self) -> None:
-        _positive(self, "outer_diameter_m", "inner_diameter_m", "height_m")
         if self.inner_diameter_m >= self.outer_diameter_m:
             raise ValueError("inner_diameter_m must be below outer_diameter_m")
-        if self.segments < 6:
-            raise ValueError("segments must be at least 6")
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -113,18 +104,13 @@ class CupShape:
     """
 
     __pydantic_config__ = SPEC_CONFIG
-    rim_diameter_m: float
-    base_diameter_m: float
-    height_m: float
-    wall_thickness_m: float = 0.004
-    segments: int = 12
+    rim_diameter_m: _Size
+    base_diameter_m: _Size
+    height_m: _Size
+    wall_thickness_m: _Size = 0.004
+    segments: _Segments = 12
 
     def __post_init__(self) -> None:
-        _positive(
-            self, "rim_diameter_m", "base_diameter_m", "height_m", "wall_thickness_m"
-        )
-        if self.segments < 6:
-            raise ValueError("segments must be at least 6")
         if 2.0 * self.wall_thickness_m >= min(self.rim_diameter_m, self.height_m):
             raise ValueError("wall_thickness_m is too large for the cup")
 
@@ -142,26 +128,16 @@ class MugShape:
     """
 
     __pydantic_config__ = SPEC_CONFIG
-    body_diameter_m: float
-    height_m: float
-    handle_width_m: float
-    handle_height_m: float
-    wall_thickness_m: float = 0.005
-    segments: int = 12
+    body_diameter_m: _Size
+    height_m: _Size
+    handle_width_m: _Size
+    handle_height_m: _Size
+    wall_thickness_m: _Size = 0.005
+    segments: _Segments = 12
 
     def __post_init__(self) -> None:
-        _positive(
-            self,
-            "body_diameter_m",
-            "height_m",
-            "handle_width_m",
-            "handle_height_m",
-            "wall_thickness_m",
-        )
         if self.handle_height_m > self.height_m:
             raise ValueError("handle_height_m must not exceed height_m")
-        if self.segments < 6:
-            raise ValueError("segments must be at least 6")
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -177,8 +153,12 @@ class PartSpec:
 
     __pydantic_config__ = SPEC_CONFIG
     type: Literal["box", "cylinder", "sphere"]
-    size_m: tuple[float, ...]
-    pos_m: tuple[float, float, float]
+    size_m: tuple[_Size, ...]
+    pos_m: tuple[
+        Annotated[float, Field(ge=-2.0, le=2.0)],
+        Annotated[float, Field(ge=-2.0, le=2.0)],
+        Annotated[float, Field(ge=-2.0, le=2.0)],
+    ]
 
     def __post_init__(self) -> None:
         expected = {"box": 3, "cylinder": 2, "sphere": 1}[self.type]
@@ -254,9 +234,13 @@ class ObjectSpec:
     __pydantic_config__ = SPEC_CONFIG
     name: str
     description: str = ""
-    mass_kg: float
-    rgba: tuple[float, float, float, float]
-    friction: tuple[float, float, float] = (0.7, 0.01, 0.0001)
+    mass_kg: Annotated[float, Field(gt=0.0, le=50.0)]
+    rgba: tuple[_Channel, _Channel, _Channel, _Channel]
+    friction: tuple[
+        Annotated[float, Field(gt=0.0, le=10.0)],
+        Annotated[float, Field(ge=0.0, le=1.0)],
+        Annotated[float, Field(ge=0.0, le=1.0)],
+    ] = (0.7, 0.01, 0.0001)
     condim: Literal[3, 4, 6] = 4
     shape: ShapeSpec
     placement: ObjectPlacementSpec = ObjectPlacementSpec()

@@ -15,8 +15,9 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
+from pydantic import Field
 from ruamel.yaml.comments import CommentedMap
 
 from common import SPEC_CONFIG, ConfigError, configs_dir, line_of, load_yaml, parse_spec
@@ -36,7 +37,13 @@ __all__ = (
     "load_scene_spec",
 )
 
-RGBA = tuple[float, float, float, float]
+#: A colour channel in [0, 1].
+_Channel = Annotated[float, Field(ge=0.0, le=1.0)]
+RGBA = tuple[_Channel, _Channel, _Channel, _Channel]
+#: A length of a piece of furniture [m]: positive, at most a room.
+_Length = Annotated[float, Field(gt=0.0, le=20.0)]
+#: A position in the room [m].
+_Coord = Annotated[float, Field(ge=-50.0, le=50.0)]
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -55,13 +62,13 @@ class TableSpec:
     """
 
     __pydantic_config__ = SPEC_CONFIG
-    top_height_m: float
-    top_size_m: tuple[float, float]
-    top_thickness_m: float = 0.03
-    leg_width_m: float = 0.05
-    center_xy_m: tuple[float, float]
-    yaw_deg: float = 0.0
-    friction: float = 0.7
+    top_height_m: Annotated[float, Field(gt=0.05, le=2.0)]
+    top_size_m: tuple[_Length, _Length]
+    top_thickness_m: Annotated[float, Field(gt=0.0, le=0.5)] = 0.03
+    leg_width_m: Annotated[float, Field(gt=0.0, le=1.0)] = 0.05
+    center_xy_m: tuple[_Coord, _Coord]
+    yaw_deg: Annotated[float, Field(ge=-360.0, le=360.0)] = 0.0
+    friction: Annotated[float, Field(gt=0.0, le=10.0)] = 0.7
     rgba: RGBA = (0.55, 0.36, 0.2, 1.0)
 
     def __post_init__(self) -> None:
@@ -85,9 +92,9 @@ class ObstacleSpec:
 
     __pydantic_config__ = SPEC_CONFIG
     name: str
-    size_m: tuple[float, float, float]
-    center_xy_m: tuple[float, float]
-    yaw_deg: float = 0.0
+    size_m: tuple[_Length, _Length, _Length]
+    center_xy_m: tuple[_Coord, _Coord]
+    yaw_deg: Annotated[float, Field(ge=-360.0, le=360.0)] = 0.0
     rgba: RGBA = (0.4, 0.4, 0.45, 1.0)
 
 
@@ -107,9 +114,9 @@ class PlacementRegionSpec:
     __pydantic_config__ = SPEC_CONFIG
     x_from_near_edge_m: tuple[float, float]
     y_m: tuple[float, float]
-    max_attempts: int = 100
-    drop_height_m: float = 0.002
-    settle_s: float = 1.0
+    max_attempts: Annotated[int, Field(ge=1, le=10_000)] = 100
+    drop_height_m: Annotated[float, Field(ge=0.0, le=0.5)] = 0.002
+    settle_s: Annotated[float, Field(gt=0.0, le=60.0)] = 1.0
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -146,7 +153,7 @@ class OverviewCameraSpec:
     __pydantic_config__ = SPEC_CONFIG
     pos_m: tuple[float, float, float]
     target_m: tuple[float, float, float]
-    fovy_deg: float = 50.0
+    fovy_deg: Annotated[float, Field(gt=1.0, lt=180.0)] = 50.0
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -178,15 +185,15 @@ class PhysicsSpec:
     """
 
     __pydantic_config__ = SPEC_CONFIG
-    timestep_s: float = 0.005
+    timestep_s: Annotated[float, Field(gt=0.0, le=0.05)] = 0.005
     integrator: Literal["euler", "implicitfast", "implicit", "rk4"] = "implicitfast"
     cone: Literal["pyramidal", "elliptic"] = "elliptic"
-    impratio: float = 10.0
+    impratio: Annotated[float, Field(ge=1.0, le=1000.0)] = 10.0
     solver: Literal["newton", "cg", "pgs"] = "newton"
-    iterations: int = 50
-    ls_iterations: int = 20
-    tolerance: float = 1e-8
-    noslip_iterations: int = 0
+    iterations: Annotated[int, Field(ge=1, le=10_000)] = 50
+    ls_iterations: Annotated[int, Field(ge=1, le=1_000)] = 20
+    tolerance: Annotated[float, Field(ge=0.0, le=1.0)] = 1e-8
+    noslip_iterations: Annotated[int, Field(ge=0, le=1_000)] = 0
     sleep: bool = True
 
 
@@ -202,7 +209,7 @@ class RenderingSpec:
     """
 
     __pydantic_config__ = SPEC_CONFIG
-    msaa_samples: int = 4
+    msaa_samples: Annotated[int, Field(ge=0, le=16)] = 4
 
     def __post_init__(self) -> None:
         if self.msaa_samples not in (0, 1, 2, 4, 8, 16):
@@ -241,7 +248,7 @@ class SceneSpec:
     lights: tuple[LightSpec, ...] = (
         LightSpec(pos_m=(0.5, -0.5, 3.0), dir=(0.0, 0.3, -1.0), directional=True),
     )
-    floor_size_m: tuple[float, float] = (4.0, 4.0)
+    floor_size_m: tuple[_Length, _Length] = (4.0, 4.0)
     physics: PhysicsSpec = PhysicsSpec()
     rendering: RenderingSpec = RenderingSpec()
 
@@ -272,7 +279,62 @@ def load_scene_spec(name_or_path: str | Path) -> SceneSpec:
     """
     path = _resolve(name_or_path)
     data = _load_merged(path, ())
-    return parse_spec(SceneSpec, data, source=path, what="scene file")
+    spec = parse_spec(SceneSpec, data, source=path, what="scene file")
+    _check_configurations(spec, data, path)
+    _check_region(spec, data, path)
+    _check_camera(spec, data, path)
+    return spec
+
+
+def _check_region(spec: SceneSpec, data: Any, path: Path) -> None:
+    """The placement region must lie on the table top, each range (low, high)."""
+    depth, width = spec.table.top_size_m
+    region = spec.placement
+    for key, (low, high), (lo, hi) in (
+        ("x_from_near_edge_m", region.x_from_near_edge_m, (0.0, depth)),
+        ("y_m", region.y_m, (-0.5 * width, 0.5 * width)),
+    ):
+        if not lo <= low <= high <= hi:
+            raise ConfigError(
+                f"placement.{key} {[low, high]} is not a range (low, high) on the "
+                f"{depth} x {width} m table top, within [{lo:g}, {hi:g}]",
+                source=path,
+                line=line_of(data, ("placement", key)),
+                fix="Keep x_from_near_edge_m within [0, depth] and y_m within "
+                "[-width/2, width/2]",
+            )
+
+
+def _check_camera(spec: SceneSpec, data: Any, path: Path) -> None:
+    cam = spec.overview_camera
+    if abs(cam.pos_m[0] - cam.target_m[0]) + abs(cam.pos_m[1] - cam.target_m[1]) < 1e-9:
+        raise ConfigError(
+            "overview_camera looks straight down (pos_m is above target_m)",
+            source=path,
+            line=line_of(data, ("overview_camera", "pos_m")),
+            fix="Move overview_camera.pos_m sideways from target_m",
+        )
+
+
+def _check_configurations(spec: SceneSpec, data: Any, path: Path) -> None:
+    """The named arm configurations must exist in the robot file."""
+    from world.robot.spec import load_robot_spec
+
+    robot = load_robot_spec()
+    for loc, name in (
+        (("robot_start", "configuration"), spec.robot_start.configuration),
+        (("pregrasp_configuration",), spec.pregrasp_configuration),
+    ):
+        if name not in robot.configurations:
+            line = line_of(data, loc) or line_of(data, loc[:1])
+            raise UnknownNameError(
+                "robot configuration",
+                name,
+                robot.configurations,
+                source=path,
+                line=line,
+                fix=f"Use a configuration defined in configs/robots/{robot.name}.yaml",
+            )
 
 
 def _resolve(name_or_path: str | Path) -> Path:
