@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from pathlib import Path
 
-__all__ = ("ConfigError", "InputError", "UnknownNameError")
+__all__ = ("ConfigError", "InputError", "UnknownNameError", "did_you_mean")
 
 
 class InputError(Exception):
@@ -55,6 +55,22 @@ class InputError(Exception):
         return text
 
 
+def did_you_mean(name: str, choices: Iterable[str]) -> str | None:
+    """``Did you mean 'X'?`` for the valid choice closest to a misspelt name.
+
+    Args:
+        name: what was given.
+        choices: the valid names.
+
+    Returns:
+        The sentence, or ``None`` when no choice is close.
+    """
+    import difflib
+
+    close = difflib.get_close_matches(name, list(choices), n=1, cutoff=0.6)
+    return f"Did you mean {close[0]!r}?" if close else None
+
+
 class ConfigError(InputError):
     """A YAML or CSV file that does not match its schema."""
 
@@ -100,5 +116,7 @@ class UnknownNameError(InputError):
             source=source,
             line=line,
             choices=self.available,
-            fix=fix or f"Use one of the listed {kind} names",
+            fix=fix
+            or did_you_mean(name, self.available)
+            or f"Use one of the listed {kind} names",
         )

@@ -42,11 +42,21 @@ COMMANDS: tuple[tuple[str, str, str], ...] = (
         "run a campaign of trials (resumable) and write its report",
     ),
     (
+        "replay",
+        "executive.commands.replay",
+        "run one campaign trial again from its record and check it is the same",
+    ),
+    (
         "report",
         "executive.commands.report",
         "write the report of a campaign directory again",
     ),
     ("tree", "executive.commands.tree", "validate a task tree file and print it"),
+    (
+        "skills",
+        "executive.commands.skills",
+        "list the skills trees may name, with their parameters and units",
+    ),
     (
         "view",
         "executive.commands.view",

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
-from common.errors import ConfigError, InputError
+from common.errors import ConfigError, InputError, did_you_mean
 
 __all__ = (
     "DuplicateSkillError",
@@ -93,7 +93,8 @@ class UnknownSkillError(TreeError):
             source=source,
             line=line,
             choices=self.available,
-            fix="Use a registered skill name or register the skill",
+            fix=did_you_mean(name, self.available)
+            or "Use a registered skill name or register the skill",
         )
 
 

@@ -31,6 +31,7 @@ from executive.campaign.spec import (
     load_campaign,
     plan_trials,
     recording_path,
+    resolve_library,
     resolve_task,
 )
 from executive.campaign.validate import validate_campaign
@@ -57,6 +58,7 @@ __all__ = (
     "read_results",
     "read_results_checked",
     "recording_path",
+    "resolve_library",
     "resolve_task",
     "results_file",
     "run_campaign",

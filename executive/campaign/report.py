@@ -13,6 +13,7 @@ paper; the robot's own verdict is compared with it, not used for the table.
 from __future__ import annotations
 
 import math
+import os
 from collections import Counter, defaultdict
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
@@ -364,6 +365,31 @@ def write_report(
         lines.append("")
         for error in errors:
             lines.append(f"- `{error.trial_id}`: {error.error_type}: {error.message}")
+        lines.append("")
+
+    lost = [r for r in _done(results) if not r.referee.success]
+    if lost:
+        lines.append("## Failed trials, and how to replay them")
+        lines.append("")
+        lines.append(
+            "Each runs again from its record (`lucy replay` checks the new record "
+            "equals the stored one); add `--rrd F.rrd` or `--mp4 F.mp4` to see it."
+        )
+        lines.append("")
+        lines.append("| trial | seed | robot | referee | replay |")
+        lines.append("| --- | --- | --- | --- | --- |")
+        for record in lost:
+            command = f"lucy replay {out_dir} {record.trial_id}"
+            recording = (
+                f" ([.rrd]({os.path.relpath(record.rrd, out_dir)}))"
+                if record.rrd
+                else ""
+            )
+            lines.append(
+                f"| `{record.trial_id}`{recording} | {record.seed} | "
+                f"{record.robot_reason or 'reported success'} | "
+                f"{record.referee_reason} | `{command}` |"
+            )
         lines.append("")
 
     if against is not None:

@@ -26,6 +26,7 @@ __all__ = (
     "load_campaign",
     "plan_trials",
     "recording_path",
+    "resolve_library",
     "resolve_task",
 )
 
@@ -50,6 +51,8 @@ class CampaignSpec:
             shown beside ours in the report.
         reference_trials: trials per cell behind ``reference``.
         reference_label: how the report names the reference column.
+        library: a primitive library file of the user's own, relative to the
+            campaign file or to ``configs/``, or ``None`` for the shipped one.
     """
 
     __pydantic_config__ = SPEC_CONFIG
@@ -68,6 +71,7 @@ class CampaignSpec:
     )
     reference_trials: Annotated[int, Field(ge=1)] = 10
     reference_label: str = "paper"
+    library: str | None = None
 
 
 def load_campaign(path: str | Path) -> CampaignSpec:
@@ -132,6 +136,37 @@ def resolve_task(spec: CampaignSpec, campaign_path: str | Path) -> Path:
     )
 
 
+def resolve_library(spec: CampaignSpec, campaign_path: str | Path) -> Path | None:
+    """Find the campaign's primitive library file, if it names one.
+
+    Args:
+        spec: the campaign.
+        campaign_path: the campaign file, for relative paths.
+
+    Returns:
+        The absolute path, or ``None`` for the shipped library.
+
+    Raises:
+        ConfigError: no such file.
+    """
+    if spec.library is None:
+        return None
+    given = Path(spec.library)
+    candidates = (
+        [given]
+        if given.is_absolute()
+        else [Path(campaign_path).parent / given, configs_dir() / given]
+    )
+    for candidate in candidates:
+        if candidate.is_file():
+            return candidate.resolve()
+    raise ConfigError(
+        f"library file {spec.library!r} not found",
+        source=campaign_path,
+        fix=f"tried: {', '.join(str(c) for c in candidates)}",
+    )
+
+
 def recording_path(out_dir: str | Path, request: TrialRequest) -> Path:
     """Where a campaign keeps a trial's Rerun recording: named by id and seed.
 
@@ -152,6 +187,7 @@ def plan_trials(
     *,
     out_dir: str | Path | None = None,
     rrd_policy: RrdPolicy = "none",
+    library: Path | None = None,
 ) -> tuple[TrialRequest, ...]:
     """Expand a campaign into its trials, in a fixed order.
 
@@ -161,11 +197,14 @@ def plan_trials(
         out_dir: the campaign's output directory (for per-trial .rrd paths).
         rrd_policy: which trials record (``failed``: all record, the worker keeps
             only failed trials' recordings).
+        library: a primitive library file overriding the campaign's own
+            (``lucy campaign --library``).
 
     Returns:
         The trials, scene-major, then object, then seed index.
     """
     task = resolve_task(spec, campaign_path)
+    library = library or resolve_library(spec, campaign_path)
     args = TrialRequest.pairs(spec.args)
     trials: list[TrialRequest] = []
     for scene in spec.scenes:
@@ -180,6 +219,7 @@ def plan_trials(
                     seed=seed,
                     budget_s=spec.max_sim_time_s,
                     args=args,
+                    library=library,
                 )
                 if rrd_policy != "none" and out_dir is not None:
                     rrd = recording_path(out_dir, request)

@@ -13,19 +13,22 @@ from pathlib import Path
 
 from common import ConfigError, line_of, load_yaml
 from common.errors import UnknownNameError
-from executive.campaign.spec import CampaignSpec, resolve_task
+from executive.campaign.spec import CampaignSpec, resolve_library, resolve_task
 from executive.trees import default_registry, load_tree
 
 __all__ = ("validate_campaign",)
 
 
-def validate_campaign(spec: CampaignSpec, campaign_path: str | Path) -> None:
+def validate_campaign(
+    spec: CampaignSpec, campaign_path: str | Path, *, library: Path | None = None
+) -> None:
     """Check everything a campaign names, before anything runs.
 
     Args:
         spec: the campaign (from :func:`executive.campaign.load_campaign`, which
             has checked its own keys, seeds and duplicates).
         campaign_path: the campaign file, for lines and relative paths.
+        library: a primitive library file overriding the campaign's own.
 
     Raises:
         InputError: an unknown or malformed scene, object or task tree, a bad tree
@@ -50,6 +53,11 @@ def validate_campaign(spec: CampaignSpec, campaign_path: str | Path) -> None:
                 ) from None
     task = resolve_task(spec, path)
     load_tree(task, registry=default_registry(), args=dict(spec.args))
+    chosen = library or resolve_library(spec, path)
+    if chosen is not None:
+        from primitives import PrimitiveLibrary
+
+        PrimitiveLibrary.load(chosen)
     for obj, cells in spec.reference.items():
         if obj not in spec.objects:
             raise ConfigError(

@@ -20,6 +20,7 @@ __all__ = (
     "bounded_float",
     "bounded_int",
     "finite_triple",
+    "input_file",
     "output_path",
     "png_path",
     "seed",
@@ -129,4 +130,17 @@ def png_path(text: str) -> Path:
     path = output_path(text)
     if path.suffix.lower() != ".png":
         raise argparse.ArgumentTypeError(f"{text!r} does not end in .png")
+    return path
+
+
+def input_file(text: str) -> Path:
+    """A flag type: a file Lucy will read; it must exist.
+
+    Args:
+        text: the flag's value.
+    """
+    path = Path(text)
+    if not path.is_file():
+        what = "is a directory" if path.is_dir() else "does not exist"
+        raise argparse.ArgumentTypeError(f"{text!r} {what}")
     return path

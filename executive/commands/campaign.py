@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 from common.errors import InputError
-from executive.commands.arguments import bounded_int
+from executive.commands.arguments import bounded_int, input_file
 
 __all__ = ("register",)
 
@@ -59,6 +59,12 @@ def register(
         type=bounded_int(1, 10**7),
         help="run only the first N trials (a quick look)",
     )
+    parser.add_argument(
+        "--library",
+        type=input_file,
+        help="a primitive library file of your own for every trial (default: the "
+        "campaign file's library:, else configs/primitives/library.yaml)",
+    )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.set_defaults(func=_run)
 
@@ -94,8 +100,14 @@ def _run(args: argparse.Namespace) -> int:
         raise InputError("--address needs --backend ray")
     spec = load_campaign(args.file)
     # Every scene, object and the tree with its arguments, before the first trial.
-    validate_campaign(spec, args.file)
-    trials = plan_trials(spec, args.file, out_dir=args.out, rrd_policy=args.rrd)
+    validate_campaign(spec, args.file, library=args.library)
+    trials = plan_trials(
+        spec,
+        args.file,
+        out_dir=args.out,
+        rrd_policy=args.rrd,
+        library=None if args.library is None else args.library.resolve(),
+    )
     if args.limit is not None:
         trials = trials[: args.limit]
     summary = run_campaign(

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from common.paths import REPO_ROOT
@@ -53,11 +54,16 @@ def register(
         help="also write the demonstrator's true path (simulator ground truth) at "
         "the same instants, for comparison",
     )
+    record.add_argument(
+        "--no-progress", action="store_true", help="no progress bar on stderr"
+    )
     record.set_defaults(func=_record)
 
 
 def _record(args: argparse.Namespace) -> int:
     # Imported here: `lucy --help` and the other subcommands start without them.
+    from tqdm import tqdm
+
     from world.demonstrator import (
         load_demo_spec,
         record_demonstration,
@@ -65,7 +71,20 @@ def _record(args: argparse.Namespace) -> int:
     )
 
     spec = load_demo_spec(args.spec)
-    recording = record_demonstration(spec)
+    with tqdm(
+        desc="recording",
+        unit="frame",
+        file=sys.stderr,
+        disable=args.no_progress,
+        mininterval=1.0,
+        dynamic_ncols=True,
+    ) as bar:
+
+        def advance(done: int, total: int) -> None:
+            bar.total = total
+            bar.update(done - bar.n)
+
+        recording = record_demonstration(spec, progress=advance)
     source = _portable(args.spec)
     path = write_demonstration_csv(recording, args.out, demo_file=source)
     print(

@@ -270,7 +270,7 @@ def _plot(args: argparse.Namespace) -> int:
                 color="C0",
                 label="primitive" if index == 0 else None,
             )
-            axis.set_ylabel(dmp.dims[d])
+            axis.set_ylabel(f"{dmp.dims[d]} {_unit(dmp.dims[d])}".strip())
     axes[0, 0].legend(loc="best", fontsize="small")
     axes[-1, 0].set_xlabel("t [s]")
     synthetic = (
@@ -289,6 +289,22 @@ def _plot(args: argparse.Namespace) -> int:
     plt.close(figure)
     print(f"wrote {args.out}")
     return 0
+
+
+#: Units of the demonstration dimensions (docs/demonstrations.md): positions in
+#: metres, orientations in radians (extrinsic x-y-z angles).
+_UNITS = {
+    "x": "[m]",
+    "y": "[m]",
+    "z": "[m]",
+    "roll": "[rad]",
+    "pitch": "[rad]",
+    "yaw": "[rad]",
+}
+
+
+def _unit(dim: str) -> str:
+    return _UNITS.get(dim, "")
 
 
 def _reproduce(

@@ -12,6 +12,7 @@ import argparse
 from typing import TYPE_CHECKING
 
 from common.errors import InputError
+from executive.commands.arguments import output_path
 
 if TYPE_CHECKING:
     from executive.trees.spec import ArgValue
@@ -44,6 +45,18 @@ def register(
         default=[],
         metavar="NAME=VALUE",
         help="a value for one of the tree's args (repeatable), e.g. object=noodles",
+    )
+    parser.add_argument(
+        "--detail",
+        action="store_true",
+        help="print every node's settings, parameters and blackboard keys",
+    )
+    parser.add_argument(
+        "--dot",
+        type=output_path,
+        metavar="F.dot",
+        help="write the tree as Graphviz DOT (py_trees' export, with blackboard "
+        "keys); render it with e.g. dot -Tpng F.dot -o F.png",
     )
     parser.set_defaults(func=_run)
 
@@ -84,11 +97,22 @@ def _run(args: argparse.Namespace) -> int:
     import py_trees
 
     from executive.trees import build_tree, default_registry, load_tree
+    from executive.trees.describe import describe_tree
 
     registry = default_registry()
     tree_args = dict(parse_arg(a) for a in args.arg)
     spec = load_tree(args.file, registry=registry, args=tree_args)
     root = build_tree(spec, registry)
     print(f"{spec.name}: valid ({len(spec.files)} file(s))")
-    print(py_trees.display.ascii_tree(root), end="")
+    if args.detail:
+        print("\n".join(describe_tree(spec)))
+    else:
+        print(py_trees.display.ascii_tree(root), end="")
+    if args.dot is not None:
+        graph = py_trees.display.dot_tree(root, with_blackboard_variables=True)
+        try:
+            args.dot.write_text(graph.to_string(), encoding="utf-8")
+        except OSError as exc:
+            raise InputError(f"could not write {args.dot}: {exc}") from None
+        print(f"wrote {args.dot}")
     return 0

@@ -3,10 +3,15 @@
 from __future__ import annotations
 
 import argparse
+import os
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from common.errors import InputError
-from executive.commands.arguments import bounded_int, png_path, seed
+from executive.commands.arguments import bounded_int, output_path, png_path, seed
+
+if TYPE_CHECKING:
+    from world import Sim
 
 __all__ = ("register",)
 
@@ -26,7 +31,10 @@ def register(
         description=(
             "Build a scene with one object, reset it with a seed (object placed and "
             "settled, robot at its start pose) and write a PNG with the overview "
-            "camera on the left and the robot's head camera on the right."
+            "camera on the left and the robot's head camera on the right (--out, "
+            "scene.png when nothing else is asked), the composed scene as MJCF "
+            "that plain MuJoCo loads (--mjcf), or open MuJoCo's viewer on it "
+            "(--interactive, where a display exists)."
         ),
     )
     parser.add_argument(
@@ -40,8 +48,17 @@ def register(
     parser.add_argument(
         "--seed", type=seed, default=0, help="trial seed (placement), >= 0"
     )
+    parser.add_argument("--out", type=png_path, help="PNG file to write")
     parser.add_argument(
-        "--out", type=png_path, default=Path("scene.png"), help="PNG file to write"
+        "--mjcf",
+        type=output_path,
+        help="write the composed scene as MJCF here, with the reset state as the "
+        "keyframe 'trial_start'",
+    )
+    parser.add_argument(
+        "--interactive",
+        action="store_true",
+        help="open MuJoCo's passive viewer on the reset scene (needs a display)",
     )
     parser.add_argument(
         "--width",
@@ -63,27 +80,54 @@ def _run(args: argparse.Namespace) -> int:
     import cv2
 
     from world import Sim
+    from world.scene import scene_mjcf
     from world.views import trial_views
 
-    if not 16 <= args.width <= 640 or not 16 <= args.height <= 480:
+    if args.interactive and not (
+        os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
+    ):
         raise InputError(
-            f"view size {args.width}x{args.height} is outside 16x16 to 640x480",
-            fix="Pass --width <= 640 and --height <= 480",
+            "--interactive needs a display, and this machine has none (DISPLAY and "
+            "WAYLAND_DISPLAY are unset)",
+            fix="Write a picture with --out or the scene with --mjcf instead",
         )
+    out: Path | None = args.out
+    if out is None and args.mjcf is None and not args.interactive:
+        out = Path("scene.png")
     with Sim.load(args.scene, args.object) as sim:
         info = sim.reset(args.seed)
-        image = trial_views(sim, width=args.width, height=args.height)
-    out: Path = args.out
-    if out.parent and not out.parent.exists():
-        raise InputError(
-            f"directory {out.parent} does not exist", fix="Create it first"
+        p = info.placement
+        where = (
+            f"{args.object} on {args.scene}, seed {args.seed}, "
+            f"{p.x_from_near_edge_m:.3f} m from the edge, y {p.y_m:+.3f} m"
         )
-    if not cv2.imwrite(str(out), cv2.cvtColor(image, cv2.COLOR_RGB2BGR)):
-        raise InputError(f"could not write {out}", fix="Use a .png path you can write")
-    p = info.placement
-    print(
-        f"wrote {out} ({image.shape[1]}x{image.shape[0]}): {args.object} on "
-        f"{args.scene}, seed {args.seed}, {p.x_from_near_edge_m:.3f} m from the edge, "
-        f"y {p.y_m:+.3f} m"
-    )
+        if args.mjcf is not None:
+            scene = sim.scene
+            xml = scene_mjcf(scene.scene, scene.obj, scene.robot, qpos=sim.data.qpos)
+            try:
+                args.mjcf.write_text(xml, encoding="utf-8")
+            except OSError as exc:
+                raise InputError(f"could not write {args.mjcf}: {exc}") from None
+            print(f"wrote {args.mjcf}: MJCF of {where} (keyframe 'trial_start')")
+        if out is not None:
+            image = trial_views(sim, width=args.width, height=args.height)
+            if not cv2.imwrite(str(out), cv2.cvtColor(image, cv2.COLOR_RGB2BGR)):
+                raise InputError(
+                    f"could not write {out}", fix="Use a .png path you can write"
+                )
+            print(f"wrote {out} ({image.shape[1]}x{image.shape[0]}): {where}")
+        if args.interactive:
+            _show(sim)
     return 0
+
+
+def _show(sim: Sim) -> None:
+    """MuJoCo's passive viewer on the reset state, until its window closes."""
+    import time
+
+    import mujoco.viewer
+
+    with mujoco.viewer.launch_passive(sim.model, sim.data) as viewer:
+        while viewer.is_running():
+            viewer.sync()
+            time.sleep(1.0 / 30.0)

@@ -1,28 +1,59 @@
 """Rerun recordings of runs: the recording, its blueprint, observers, reading back.
 
-``run_recording`` (:class:`RunRecording`), ``motion_trace`` (planned and
-executed hand paths of every whole-body goal), ``blueprint`` (entity paths and the
-viewer layout), ``tree_recorder`` and ``world_recorder`` (run observers that log
-the tree and the world), ``reader`` (reading a recording back, for tests).
+``run_recording`` (:class:`RunRecording`), ``blueprint`` (entity paths and the
+viewer layout) and ``framing`` (where the 3-D view looks first);
+``trial_recording`` (:func:`open_trial_recording`: a trial's file and recorders);
+the run observers ``tree_recorder`` (node lanes, events), ``scene_recorder`` (the
+MuJoCo model's bodies, the object's true pose, contacts), ``sensing_recorder``
+(force, gripper and base sensing), ``world_recorder`` (joints, paths, detections,
+cameras at a failure) and ``motion_trace`` (planned and executed hand paths);
+their pieces ``model_shapes`` (geoms as Rerun shapes), ``contacts`` (contacts with
+MuJoCo's forces), ``sampler`` (sampling the Sim between ticks) and ``columns``
+(buffered samples written as columns); ``reader``
+(reading a recording back, for tests).
 """
 
+# world first: it picks MuJoCo's headless GL backend (MUJOCO_GL) before the modules
+# here that use mujoco load it.
+import world  # noqa: F401
 from executive.recording.blueprint import (
     CAMERA_DEPTH,
+    CAMERA_OVERVIEW,
     CAMERA_RGB,
     EVENTS,
     EVENTS_FAILURES,
     EVENTS_TREE,
+    OBJECT_TRUE,
+    PLOT_VIEWS,
     PLOTS,
     SIM_TIMELINE,
+    TREE_LANES,
     TREE_STATUS,
     TREE_STRUCTURE,
     WORLD,
+    WORLD_BODIES,
+    WORLD_CONTACTS,
+    Framing,
     default_blueprint,
+)
+from executive.recording.columns import ColumnBuffer, ColumnsFactory
+from executive.recording.contacts import (
+    CONTACT_KINDS,
+    ContactKind,
+    Contacts,
+    ContactSorter,
+)
+from executive.recording.framing import workspace_framing
+from executive.recording.model_shapes import (
+    GeomShape,
+    model_shapes,
+    shape_archetype,
 )
 from executive.recording.motion_trace import MotionPaths, MotionTrace, TraceSample
 from executive.recording.reader import (
     RecordingReader,
     TimedText,
+    ViewInfo,
     verify_recording,
 )
 from executive.recording.run_recording import (
@@ -30,10 +61,22 @@ from executive.recording.run_recording import (
     TextLevel,
     entity_path,
 )
+from executive.recording.sampler import SimSampler
+from executive.recording.scene_recorder import (
+    CONTACT_ARROW_M_PER_N,
+    SceneRecorder,
+    body_entity,
+)
+from executive.recording.sensing_recorder import SENSING_SERIES, SensingRecorder
 from executive.recording.tree_recorder import (
     STATUS_COLORS,
     TreeRecorder,
+    lane_entities,
     status_entity,
+)
+from executive.recording.trial_recording import (
+    TrialRecording,
+    open_trial_recording,
 )
 from executive.recording.world_recorder import (
     WorldRecorder,
@@ -41,27 +84,54 @@ from executive.recording.world_recorder import (
 
 __all__ = (
     "CAMERA_DEPTH",
+    "CAMERA_OVERVIEW",
     "CAMERA_RGB",
+    "CONTACT_ARROW_M_PER_N",
+    "CONTACT_KINDS",
     "EVENTS",
     "EVENTS_FAILURES",
     "EVENTS_TREE",
+    "OBJECT_TRUE",
     "PLOTS",
+    "PLOT_VIEWS",
+    "SENSING_SERIES",
     "SIM_TIMELINE",
     "STATUS_COLORS",
+    "TREE_LANES",
     "TREE_STATUS",
     "TREE_STRUCTURE",
     "WORLD",
+    "WORLD_BODIES",
+    "WORLD_CONTACTS",
+    "ColumnBuffer",
+    "ColumnsFactory",
+    "ContactKind",
+    "ContactSorter",
+    "Contacts",
+    "Framing",
+    "GeomShape",
     "MotionPaths",
     "MotionTrace",
     "RecordingReader",
     "RunRecording",
+    "SceneRecorder",
+    "SensingRecorder",
+    "SimSampler",
     "TextLevel",
     "TimedText",
     "TraceSample",
     "TreeRecorder",
+    "TrialRecording",
+    "ViewInfo",
     "WorldRecorder",
+    "body_entity",
     "default_blueprint",
     "entity_path",
+    "lane_entities",
+    "model_shapes",
+    "open_trial_recording",
+    "shape_archetype",
     "status_entity",
     "verify_recording",
+    "workspace_framing",
 )

@@ -2,16 +2,16 @@
 
 :class:`RunRecording` wraps one ``rerun.RecordingStream`` saving to a file, with
 typed helpers for what runs log (scalars, 3-D point sets and paths, images, depth,
-text). Entity roots and the layout are in :mod:`executive.recording.blueprint`; the
-tree's
-statuses are logged by :class:`executive.recording.tree_recorder.TreeRecorder`.
-World-specific
-entities (joints, camera, paths) are logged by their owners through these helpers,
-or through :attr:`RunRecording.stream` for archetypes not wrapped here.
+text, time-series columns, transforms). Entity roots and the layout are in
+:mod:`executive.recording.blueprint`; the tree's statuses are logged by
+:class:`executive.recording.tree_recorder.TreeRecorder`. World-specific entities
+(bodies, contacts, sensing, camera, paths) are logged by their owners through these
+helpers, or through :attr:`RunRecording.stream` for archetypes not wrapped here.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from types import TracebackType
 from typing import Literal
@@ -25,6 +25,11 @@ from executive.errors import RecordingError
 from executive.recording.blueprint import SIM_TIMELINE, default_blueprint
 
 __all__ = ("RunRecording", "TextLevel", "entity_path")
+
+#: Wall time between the stream's flushes to the file [s], and the buffer that
+#: forces one earlier [bytes].
+_FLUSH_TICK_S = 10.0
+_FLUSH_BYTES = 16 * 2**20
 
 #: Severity of a text event.
 TextLevel = Literal["TRACE", "DEBUG", "INFO", "WARN", "ERROR", "CRITICAL"]
@@ -73,7 +78,16 @@ class RunRecording:
             self.path.parent.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             raise RecordingError(f"cannot create {self.path.parent}: {exc}") from exc
-        self._stream = rr.RecordingStream(application_id, recording_id=recording_id)
+        # A run is written to a file and read afterwards: flushing rarely (not every
+        # 200 ms of wall time, Rerun's default) makes fewer, larger chunks, a
+        # smaller file that the viewer loads faster.
+        self._stream = rr.RecordingStream(
+            application_id,
+            recording_id=recording_id,
+            batcher_config=rr.ChunkBatcherConfig(
+                flush_tick=_FLUSH_TICK_S, flush_num_bytes=_FLUSH_BYTES
+            ),
+        )
         self._stream.save(
             self.path,
             default_blueprint=blueprint
@@ -81,6 +95,18 @@ class RunRecording:
             else default_blueprint(),
         )
         self._closed = False
+        self._close_hooks: list[Callable[[], None]] = []
+
+    def add_close_hook(self, hook: Callable[[], None]) -> None:
+        """Call ``hook()`` when the recording closes, before the file is flushed.
+
+        Recorders that sample the simulation between ticks detach themselves here,
+        so a recorder never outlives its recording (the rig and its Sim do).
+
+        Args:
+            hook: called once, with no arguments.
+        """
+        self._close_hooks.append(hook)
 
     @property
     def stream(self) -> rr.RecordingStream:
@@ -103,6 +129,70 @@ class RunRecording:
             value: the value.
         """
         self._log(entity, rr.Scalars(float(value)))
+
+    def send_columns(
+        self, entity: str, times_s: ArrayLike, columns: rr.ComponentColumnList
+    ) -> None:
+        """Log many rows of one entity in one call (fast; one chunk).
+
+        Args:
+            entity: entity path.
+            times_s: sim time of each row, shape ``(n,)`` [s].
+            columns: the rows' components, partitioned into ``n`` rows (an
+                archetype's ``columns(...).partition(lengths)``).
+        """
+        times = np.asarray(times_s, dtype=np.float64).ravel()
+        if not len(times):
+            return
+        self._live().send_columns(
+            entity,
+            indexes=[rr.TimeColumn(SIM_TIMELINE, duration=times)],
+            columns=columns,
+        )
+
+    def series(
+        self,
+        entity: str,
+        names: Sequence[str],
+        *,
+        colors: ArrayLike | None = None,
+    ) -> None:
+        """Name (and colour) an entity's series for the plot legend (static).
+
+        Args:
+            entity: entity path of scalars.
+            names: one legend name per series, with its unit (``"x [m]"``).
+            colors: one RGB(A) colour per series, or ``None`` for the viewer's.
+        """
+        self._log(entity, rr.SeriesLines(names=list(names), colors=colors), static=True)
+
+    def transform(
+        self,
+        entity: str,
+        translation_m: ArrayLike,
+        quaternion_xyzw: ArrayLike,
+        *,
+        static: bool = False,
+    ) -> None:
+        """Log an entity's pose relative to its parent entity.
+
+        Args:
+            entity: entity path.
+            translation_m: position (3,) [m].
+            quaternion_xyzw: orientation, a unit quaternion in Rerun's ``xyzw``
+                order (MuJoCo's is ``wxyz``).
+            static: log without time (a pose that never changes).
+        """
+        self._log(
+            entity,
+            rr.Transform3D(
+                translation=np.asarray(translation_m, dtype=np.float64),
+                quaternion=rr.Quaternion(
+                    xyzw=np.asarray(quaternion_xyzw, dtype=np.float64)
+                ),
+            ),
+            static=static,
+        )
 
     def points3d(
         self,
@@ -223,8 +313,17 @@ class RunRecording:
         self._live().log(entity, archetype, static=static)
 
     def close(self) -> None:
-        """Flush and close the file; logging afterwards raises RecordingError."""
-        if not self._closed:
+        """Run the close hooks, flush and close the file.
+
+        Logging afterwards raises RecordingError. Closing twice does nothing.
+        """
+        if self._closed:
+            return
+        hooks, self._close_hooks = self._close_hooks, []
+        try:
+            for hook in hooks:
+                hook()
+        finally:
             self._stream.flush()
             self._stream.disconnect()
             self._closed = True

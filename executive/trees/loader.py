@@ -19,6 +19,7 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
+from common.errors import did_you_mean
 from common.yaml_spec import line_of, load_yaml
 from executive.errors import (
     IncludeCycleError,
@@ -228,7 +229,8 @@ class _Loader:
                 source=scope.source,
                 line=line,
                 choices=self.kind_names,
-                fix="Start the node with one of the node kinds",
+                fix=did_you_mean(first, self.kind_names)
+                or "Start the node with one of the node kinds",
             )
         if len(kinds) > 1:
             raise TreeKeyError(

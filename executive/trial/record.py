@@ -11,16 +11,21 @@ form hold the same values and ``from_json(to_json(r)) == r``.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, ClassVar, Literal
 
+from common import REPO_ROOT
+from common.version import __version__, source_commit
 from executive.recording.motion_trace import MotionPaths
-from executive.trial.request import Faults
+from executive.trees.args import ArgValue
+from executive.trial.request import Faults, TrialRequest
 from skills.failure import Failure, FailureReason
 
 __all__ = (
     "DetectionCheck",
     "PlacementRecord",
+    "Provenance",
     "TrialError",
     "TrialRecord",
     "Verdict",
@@ -173,6 +178,38 @@ class PlacementRecord:
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
+class Provenance:
+    """What wrote a record: the Lucy version and the source commit.
+
+    Attributes:
+        lucy_version: the ``lucy`` version.
+        commit: the git commit of the checkout (``+dirty`` with local changes),
+            or ``unknown``.
+    """
+
+    lucy_version: str
+    commit: str
+
+    @classmethod
+    def here(cls) -> Provenance:
+        """This process's version and commit."""
+        return cls(lucy_version=__version__, commit=source_commit())
+
+    def to_json(self) -> dict[str, Any]:
+        """As JSON-able values."""
+        return {"lucy_version": self.lucy_version, "commit": self.commit}
+
+    @classmethod
+    def from_json(cls, data: Mapping[str, Any] | None) -> Provenance:
+        """Read provenance (``unknown`` parts for records written without it)."""
+        data = data or {}
+        return cls(
+            lucy_version=str(data.get("lucy_version", "unknown")),
+            commit=str(data.get("commit", "unknown")),
+        )
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
 class TrialRecord:
     """One trial, run and judged.
 
@@ -198,6 +235,11 @@ class TrialRecord:
         detections: the detections the robot acted on, checked.
         faults: injected faults.
         rrd: the Rerun recording, or ``None``.
+        args: the tree's arguments the trial ran with (sorted pairs).
+        budget_s: the sim-time budget of the tree [s].
+        tick_rate_hz: the tick rate [Hz].
+        library: the primitive library file, or ``None`` for the shipped one.
+        provenance: the Lucy version and commit that ran the trial.
     """
 
     trial_id: str
@@ -221,6 +263,11 @@ class TrialRecord:
     detections: tuple[DetectionCheck, ...]
     faults: Faults
     rrd: str | None = None
+    args: tuple[tuple[str, ArgValue], ...] = ()
+    budget_s: float = 120.0
+    tick_rate_hz: float = 10.0
+    library: str | None = None
+    provenance: Provenance = field(default_factory=Provenance.here)
 
     #: Keys that hold wall times: they differ between runs of the same trial.
     WALL_TIME_KEYS: ClassVar[tuple[str, ...]] = ("wall_time_s", "run_wall_time_s")
@@ -268,17 +315,50 @@ class TrialRecord:
             "detections": [d.to_json() for d in self.detections],
             "faults": self.faults.to_json(),
             "rrd": self.rrd,
+            "args": dict(self.args),
+            "budget_s": self.budget_s,
+            "tick_rate_hz": self.tick_rate_hz,
+            "library": self.library,
+            "provenance": self.provenance.to_json(),
         }
 
     def comparable(self) -> dict[str, Any]:
-        """The JSON form without wall times and the recording's path.
+        """The JSON form without wall times, the recording's path and provenance.
 
         Two runs of the same request give equal comparable forms.
         """
         data = self.to_json()
-        for key in (*self.WALL_TIME_KEYS, "rrd"):
+        for key in (*self.WALL_TIME_KEYS, "rrd", "provenance"):
             data.pop(key, None)
         return data
+
+    def request(self, *, rrd: Path | None = None) -> TrialRequest:
+        """The request that ran this trial, to run it again (``lucy replay``).
+
+        Args:
+            rrd: where the new run records, or ``None``.
+
+        Returns:
+            The request; the task path is resolved against the repository when
+            the record holds it relative to it.
+        """
+        task = Path(self.task)
+        if not task.is_absolute() and not task.is_file():
+            task = REPO_ROOT / task
+        return TrialRequest(
+            task=task,
+            scene=self.scene,
+            object=self.object,
+            seed=self.seed,
+            args=self.args,
+            budget_s=self.budget_s,
+            tick_rate_hz=self.tick_rate_hz,
+            faults=self.faults,
+            trial_id=self.trial_id,
+            index=self.index,
+            rrd=rrd,
+            library=None if self.library is None else Path(self.library),
+        )
 
     @classmethod
     def from_json(cls, data: Mapping[str, Any]) -> TrialRecord:
@@ -314,6 +394,11 @@ class TrialRecord:
             detections=tuple(DetectionCheck.from_json(d) for d in data["detections"]),
             faults=Faults.from_json(data["faults"]),
             rrd=None if data.get("rrd") is None else str(data["rrd"]),
+            args=_args(data.get("args") or {}),
+            budget_s=float(data.get("budget_s", 120.0)),
+            tick_rate_hz=float(data.get("tick_rate_hz", 10.0)),
+            library=None if data.get("library") is None else str(data["library"]),
+            provenance=Provenance.from_json(data.get("provenance")),
         )
 
 
@@ -379,6 +464,17 @@ class TrialError:
             traceback=str(error.get("traceback", "")),
             wall_time_s=float(data.get("wall_time_s", 0.0)),
         )
+
+
+def _args(data: Mapping[str, Any]) -> tuple[tuple[str, ArgValue], ...]:
+    if not isinstance(data, Mapping):
+        raise ValueError("args must be a mapping")
+    pairs: list[tuple[str, ArgValue]] = []
+    for key, value in data.items():
+        if not isinstance(value, (str, int, float, bool)):
+            raise ValueError(f"argument {key!r} is not a scalar")
+        pairs.append((str(key), value))
+    return tuple(sorted(pairs))
 
 
 def record_from_json(data: Mapping[str, Any]) -> TrialRecord | TrialError:

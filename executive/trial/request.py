@@ -77,6 +77,8 @@ class TrialRequest:
             ``""`` for a single run.
         index: the trial's number within its campaign cell, from 0.
         rrd: write a Rerun recording here, or ``None``.
+        library: a primitive library file of the user's own (``lucy run
+            --library``), or ``None`` for the shipped one.
     """
 
     task: Path
@@ -90,6 +92,7 @@ class TrialRequest:
     trial_id: str = ""
     index: int = 0
     rrd: Path | None = None
+    library: Path | None = None
 
     @staticmethod
     def pairs(args: Mapping[str, ArgValue]) -> tuple[tuple[str, ArgValue], ...]:

@@ -30,6 +30,7 @@ class Rig:
     Attributes:
         scene: the scene name or file the rig was built for.
         object: the object id or file.
+        library: the primitive library file, or ``None`` for the shipped one.
         sim: the simulation.
         robot: what skills act through (never the referee).
         referee: ground truth, for judging trials only.
@@ -37,17 +38,19 @@ class Rig:
 
     scene: str
     object: str
+    library: str | None
     sim: Sim
     robot: RobotHandles
     referee: Referee
 
 
-def build_rig(scene: str, obj: str) -> Rig:
+def build_rig(scene: str, obj: str, library: str | None = None) -> Rig:
     """Build a rig for a scene and an object (names from ``configs/`` or paths).
 
     Args:
         scene: scene name or file.
         obj: object id or file.
+        library: a primitive library file (``None``: configs/primitives/library.yaml).
 
     Returns:
         The rig; call ``rig.sim.reset(seed)`` before each trial.
@@ -64,21 +67,29 @@ def build_rig(scene: str, obj: str) -> Rig:
         hsr=hsr,
         server=server,
         perception=Perception(),
-        library=PrimitiveLibrary.load(),
+        library=PrimitiveLibrary.load(library),
         kinematics=kinematics,
     )
-    return Rig(scene=scene, object=obj, sim=sim, robot=robot, referee=Referee(sim))
+    return Rig(
+        scene=scene,
+        object=obj,
+        library=library,
+        sim=sim,
+        robot=robot,
+        referee=Referee(sim),
+    )
 
 
 @functools.lru_cache(maxsize=_CACHED_RIGS)
-def cached_rig(scene: str, obj: str) -> Rig:
+def cached_rig(scene: str, obj: str, library: str | None = None) -> Rig:
     """A rig this process keeps for reuse across trials (same as :func:`build_rig`).
 
     Args:
         scene: scene name or file path (the cache key).
         obj: object id or file path.
+        library: a primitive library file, or ``None``.
 
     Returns:
-        The process's rig for that pair.
+        The process's rig for that pair and library.
     """
-    return build_rig(scene, obj)
+    return build_rig(scene, obj, library)

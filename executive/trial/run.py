@@ -16,14 +16,12 @@ built for another pair is refused), and the faults are applied in one place
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 from pathlib import Path
 
 from common import REPO_ROOT
-from executive.recording.blueprint import default_blueprint
 from executive.recording.motion_trace import MotionTrace
-from executive.recording.run_recording import RunRecording
-from executive.recording.tree_recorder import TreeRecorder
-from executive.recording.world_recorder import WorldRecorder
+from executive.recording.trial_recording import open_trial_recording
 from executive.runner import Runner, RunObserver, RunSettings, SimClock
 from executive.trees.builder import build_tree
 from executive.trees.loader import load_tree
@@ -63,7 +61,11 @@ def _relative(path: Path) -> str:
 
 
 def run_trial(
-    request: TrialRequest, *, tree: TreeSpec | None = None, rig: Rig | None = None
+    request: TrialRequest,
+    *,
+    tree: TreeSpec | None = None,
+    rig: Rig | None = None,
+    observers: Sequence[RunObserver] = (),
 ) -> TrialRecord:
     """Run one trial and judge it.
 
@@ -73,6 +75,8 @@ def run_trial(
             now, before the simulation is touched).
         rig: the rig to use (default: this process's cached rig for the request's
             scene and object).
+        observers: more run observers (a progress bar, a video); they must only
+            read, like the recorders, so the trial computes the same.
 
     Returns:
         The trial's record.
@@ -86,11 +90,13 @@ def run_trial(
     registry = default_registry()
     # Validate the tree before touching the simulation: bad input fails fast.
     spec = tree if tree is not None else load_trial_tree(request)
-    rig = rig or cached_rig(request.scene, request.object)
-    if (rig.scene, rig.object) != (request.scene, request.object):
+    library = None if request.library is None else str(request.library)
+    rig = rig or cached_rig(request.scene, request.object, library)
+    if (rig.scene, rig.object, rig.library) != (request.scene, request.object, library):
         raise ValueError(
-            f"the rig was built for {rig.scene}/{rig.object}, the request names "
-            f"{request.scene}/{request.object}"
+            f"the rig was built for {rig.scene}/{rig.object} (library "
+            f"{rig.library}), the request names {request.scene}/{request.object} "
+            f"(library {library})"
         )
     sim = rig.sim
     streams = TrialStreams.from_seed(request.seed)
@@ -100,19 +106,21 @@ def run_trial(
     context = SkillContext(clock=SimClock(sim), rng=streams.skills_rng(), robot=robot)
     judge = TrialJudge(robot.hsr, rig.referee, JudgeParams())
     trace = MotionTrace(robot.server)
-    observers: list[RunObserver] = [judge, trace]
+    watchers: list[RunObserver] = [judge, trace, *observers]
     recording = None
     if request.rrd is not None:
-        request.rrd.parent.mkdir(parents=True, exist_ok=True)
-        recording = RunRecording(
+        # The recorders only read the Sim: a recorded run computes the same.
+        opened = open_trial_recording(
             request.rrd,
             recording_id=f"{spec.name}-{request.scene}-{request.object}-{request.seed}",
-            blueprint=default_blueprint(),
+            root=root,
+            sim=sim,
+            robot=robot,
+            referee=rig.referee,
+            trace=trace,
         )
-        observers += [
-            TreeRecorder(recording),
-            WorldRecorder(recording, robot.hsr, trace, rig.referee),
-        ]
+        recording = opened.recording
+        watchers += opened.observers
     try:
         runner = Runner(
             root,
@@ -121,7 +129,7 @@ def run_trial(
             settings=RunSettings(
                 budget_s=request.budget_s, tick_rate_hz=request.tick_rate_hz
             ),
-            observers=observers,
+            observers=watchers,
         )
         result = runner.run()
         runner.hold(judge.hold_s)
@@ -165,4 +173,8 @@ def run_trial(
         detections=judge.detections,
         faults=request.faults,
         rrd=None if request.rrd is None else str(request.rrd),
+        args=request.args,
+        budget_s=request.budget_s,
+        tick_rate_hz=request.tick_rate_hz,
+        library=None if request.library is None else _relative(request.library),
     )

@@ -31,6 +31,7 @@ recorder wrote a rotation vector into these columns; these are Euler angles.)
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -181,13 +182,18 @@ def pose_to_xyzrpy(T: NDArray[np.float64]) -> NDArray[np.float64]:
 
 
 def record_demonstration(
-    spec: DemoSpec, params: RecorderParams | None = None
+    spec: DemoSpec,
+    params: RecorderParams | None = None,
+    *,
+    progress: Callable[[int, int], None] | None = None,
 ) -> Recording:
     """Record a demonstration in simulation.
 
     Args:
         spec: the demonstration file.
         params: recorder settings (default :class:`RecorderParams`).
+        progress: called with (frames done, frames in all) after each frame, for
+            a progress bar (the recorder itself prints nothing).
 
     Returns:
         The recording.
@@ -244,6 +250,8 @@ def record_demonstration(
             sighting = board.locate(frame.rgb, frame.K)
             if sighting is None:
                 skipped.append(t)
+                if progress is not None:
+                    progress(k + 1, n_frames)
                 continue
             times.append(t)
             est.append(
@@ -257,6 +265,8 @@ def record_demonstration(
             )
             markers.append(sighting.n_markers)
             rms.append(sighting.reprojection_rms_px)
+            if progress is not None:
+                progress(k + 1, n_frames)
     return Recording(
         spec=spec,
         t_s=np.array(times, dtype=np.float64),

@@ -13,6 +13,7 @@ from world.scene.compose import (
     build_scene,
     compile_scene,
     compose_spec,
+    scene_mjcf,
 )
 from world.scene.objects import (
     BoxShape,
@@ -91,4 +92,5 @@ __all__ = (
     "placement_pose",
     "primitive_volume_m3",
     "sample_placement",
+    "scene_mjcf",
 )

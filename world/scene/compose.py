@@ -50,6 +50,7 @@ __all__ = (
     "build_scene",
     "compile_scene",
     "compose_spec",
+    "scene_mjcf",
 )
 
 #: Object contact impedance (d0, dwidth, width, midpoint, power): stiff from the first
@@ -170,6 +171,40 @@ def build_scene(scene: SceneSpec, obj: ObjectSpec, robot: RobotSpec) -> Scene:
         robot=robot,
         what=f"scene {scene.name!r} with object {obj.name!r}",
     )
+
+
+def scene_mjcf(
+    scene: SceneSpec,
+    obj: ObjectSpec,
+    robot: RobotSpec,
+    *,
+    qpos: NDArray[np.float64] | None = None,
+) -> str:
+    """The composed scene as MJCF text that plain MuJoCo loads (``lucy view --mjcf``).
+
+    Args:
+        scene: the room and table.
+        obj: the object.
+        robot: the robot's driver parameters.
+        qpos: a state to store as the keyframe ``trial_start`` (e.g. after a reset:
+            the object placed, the robot at its start), or ``None``.
+
+    Returns:
+        The XML; ``mujoco.MjModel.from_xml_string`` builds the same model.
+
+    Raises:
+        WorldConfigError: MuJoCo rejects the model.
+    """
+    spec, _ = compose_spec(scene, obj, robot)
+    if qpos is not None:
+        spec.add_key(name="trial_start", qpos=[float(v) for v in qpos])
+    try:
+        spec.compile()
+        return str(spec.to_xml())
+    except ValueError as exc:
+        raise WorldConfigError(
+            f"MuJoCo rejected scene {scene.name!r} with object {obj.name!r}: {exc}"
+        ) from exc
 
 
 def compile_scene(

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypeVar
 
-from common.errors import ConfigError
+from common.errors import ConfigError, did_you_mean
 from common.yaml_spec import line_of, parse_spec
 from executive.errors import (
     EmptyCompositeError,
@@ -68,7 +68,8 @@ def check_keys(
                 source=source,
                 line=line_of(raw, (key,)) or line,
                 choices=allowed,
-                fix="Remove it or correct its spelling",
+                fix=did_you_mean(str(key), allowed)
+                or "Remove it or correct its spelling",
             )
 
 
