@@ -293,3 +293,23 @@ def test_demo_record_shows_progress(
         == 0
     )
     assert "recording" not in capsys.readouterr().err
+
+
+def test_a_record_from_another_commit_replays_with_a_warning(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from executive.trial.record import Provenance
+
+    request = TrialRequest(
+        task=GRASP, scene="dining_table", object="mug", trial_id="dining_table/mug/00"
+    )
+    record = dataclasses.replace(
+        stand_in_record(request, success=True),
+        provenance=Provenance(lucy_version="0.0.9", commit="abc123"),
+    )
+    (tmp_path / "trials.jsonl").write_text(json.dumps(record.to_json()) + "\n")
+    code = main(["replay", str(tmp_path), "dining_table/mug/00", "--no-progress"])
+    captured = capsys.readouterr()
+    assert "written by lucy 0.0.9 at commit abc123" in captured.err
+    # The stand-in record was not a real run: the replay says it differs.
+    assert code == 1 and "DIFFERS" in captured.out
