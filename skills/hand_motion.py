@@ -70,6 +70,7 @@ def straight_move(
     orientation_world: FloatArray | None = None,
     tolerance_m: float = 0.01,
     timeout_s: float | None = None,
+    stop_at_contact_N: float | None = None,
 ) -> FollowMotionGoal:
     """A straight, minimum-jerk hand move to ``goal_world``.
 
@@ -80,6 +81,8 @@ def straight_move(
         orientation_world: the grasp orientation held (default: the current one).
         tolerance_m: success within this distance of the goal [m].
         timeout_s: sim-time budget [s] (default: the server's).
+        stop_at_contact_N: stop (succeeding) once the wrist force has changed by
+            this much: a guarded move that ends where what is held touches down [N].
 
     Returns:
         The goal to send.
@@ -94,4 +97,5 @@ def straight_move(
         tolerance_m=tolerance_m,
         timeout_s=timeout_s,
         use_base=use_base,
+        stop_at_contact_N=stop_at_contact_N,
     )

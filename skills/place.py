@@ -80,6 +80,10 @@ class PlaceParams:
         approach_speed_mps: average hand speed along the primitive [m/s].
         min_approach_s: shortest primitive duration [s].
         lower_s: duration of the straight move down [s].
+        touch_N: the move down stops early where the wrist force has changed by
+            this much (the object stands on the surface; the weight it no longer
+            pulls with, then the push); below the safety stop's wrist limit, so
+            setting an object down is not a collision [N].
         release_height_m: the object is let go this far above where it was when
             picked up [m]; 0 sets it down on the surface, more drops it.
         min_width_m: an opening below this before release means the object was
@@ -108,6 +112,7 @@ class PlaceParams:
     approach_speed_mps: float = 0.06
     min_approach_s: float = 2.5
     lower_s: float = 1.5
+    touch_N: float = 4.0
     release_height_m: float = 0.0
     min_width_m: float = 0.008
     min_contact_N: float = 0.3
@@ -131,6 +136,8 @@ class PlaceParams:
             raise ValueError("need 0 < max_offset_m <= view_radius_m")
         if self.withdraw_m <= 0.0:
             raise ValueError("withdraw_m must be positive")
+        if self.touch_N <= 0.0:
+            raise ValueError("touch_N must be positive")
 
 
 def crop_to_place(
@@ -291,6 +298,7 @@ class Place(SequencedSkill[PlaceParams]):
                 orientation_world=orientation,
                 tolerance_m=p.tolerance_m,
                 use_base=False,
+                stop_at_contact_N=p.touch_N,
             )
 
         def still_held() -> str | None:

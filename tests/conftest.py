@@ -1,4 +1,9 @@
-"""Shared fixtures: a clean py_trees blackboard for every test; the skills' rig."""
+"""Shared fixtures: a clean py_trees blackboard for every test; the skills' rig.
+
+Hypothesis runs derandomized (the same examples every run, so `make test` is
+reproducible like everything else here); ``HYPOTHESIS_PROFILE=explore`` draws new
+examples each run, to look for new counterexamples.
+"""
 
 from __future__ import annotations
 
@@ -8,8 +13,13 @@ from typing import TYPE_CHECKING
 
 import py_trees
 import pytest
+from hypothesis import settings
 
 os.environ.setdefault("MUJOCO_GL", "egl")
+
+settings.register_profile("default", derandomize=True)
+settings.register_profile("explore", derandomize=False)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "default"))
 
 if TYPE_CHECKING:
     from executive.trial.rig import Rig

@@ -108,16 +108,29 @@ class Referee:
     def update(self, time_s: float) -> None:
         """Record the contact forces of this step."""
         del time_s
+        table, env = self._forces()
+        self._max_table = max(self._max_table, table)
+        self._max_env = max(self._max_env, env)
+
+    def _forces(self) -> tuple[float, float]:
+        """Robot-table and largest robot-environment net contact force now [N]."""
         s = self._sim.data.sensordata
         i = self._robot_table
         table = math.sqrt(s[i] * s[i] + s[i + 1] * s[i + 1] + s[i + 2] * s[i + 2])
-        self._max_table = max(self._max_table, table)
         env = table
         for i in self._robot_env:
             env = max(
                 env, math.sqrt(s[i] * s[i] + s[i + 1] * s[i + 1] + s[i + 2] * s[i + 2])
             )
-        self._max_env = max(self._max_env, env)
+        return table, env
+
+    def robot_environment_force_N(self) -> float:
+        """The largest robot contact force against table, floor or obstacles now [N].
+
+        MuJoCo's contact forces (a net-force sensor per piece of furniture),
+        ground truth: the robot itself senses only its wrist, joints and bumper.
+        """
+        return self._forces()[1]
 
     # ------------------------------------------------------------- verdicts
     @property

@@ -1,17 +1,13 @@
-# Table 1 again with one change to the baseline: the grasp point is the centre of
+# Table 1 again with one change to Lucy's baseline (table1_lucy.yaml): the grasp point is the centre of
 # the box fitted to the object's visible points (perception's extent correction)
 # instead of the mean of the visible points (eq. 8), which lies about 2 cm towards
 # the camera and 1.3 cm up (docs/perception.md). Same seeds, so the two campaigns
 # compare trial by trial.
 #
-# Poses: each trial's seed places the object in the scene's placement region
-# (configs/scenes/*.yaml `placement`: 0.06-0.30 m from the dining table's edge,
-# 0.06-0.35 m from the coffee table's, +-0.25 m sideways, any yaw). After alignment
-# the base stays at least 0.40 m from the edge, so objects up to about 0.20 m
-# (dining) / 0.26 m (coffee) from the edge are in the arm's reach alone and the
-# farther ones need whole-body motion: about a third of the trials, as in the paper.
-# The same ten seeds are used in every cell, so objects are compared on the same
-# placements.
+# Everything else is table1_lucy.yaml (Lucy's baseline, not the paper's policy:
+# see that file and docs/campaigns.md), with the same placements: each trial's
+# seed places the object in the scene's placement region at a yaw from the
+# object's file.
 #
 #   lucy campaign configs/campaigns/table1_extent.yaml --out out/table1_extent --workers 2
 name: table1_extent

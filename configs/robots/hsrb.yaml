@@ -39,6 +39,25 @@ camera:                           # head Xtion in simulation [ROS2DOC, HSRB_DESC
   height_px: 480
   focal_px: 554.3827
   depth_range_m: [0.1, 9.2]       # clip near 0.1, point-cloud cutoff max 9.2
+  # What the structured-light Xtion reports for the rendered depth
+  # (world/robot/depth_model.py; numbers, sources, what is not modelled: docs/perception.md).
+  # No Xtion-specific noise figures were at hand: the values are a Kinect v1's, the
+  # same PrimeSense PS1080 design. Axial noise, the spread of the reported depth:
+  # sigma_z = offset + quadratic (z - reference)^2 + angle / sqrt(z) theta^2 / (pi/2 - theta)^2
+  # (Nguyen, Izadi, Lovell 2012); Khoshelham, Elberink 2012 give ~4 cm at 5 m alike.
+  # Disparity f b / z (f = focal_px) in 1/8 px steps (Khoshelham, Elberink 2012;
+  # Konolige, Mihelich, Kinect calibration); Smisek et al. 2011 measured 2.9 mm at 1 m.
+  depth_model:
+    enabled: true                     # false: the rendered depth (range limits only)
+    sigma_offset_m: 0.0012            # Nguyen 2012: 1.9 mm at 1 m, 6.1 mm at 2 m
+    sigma_quadratic_m_per_m2: 0.0019  # Nguyen 2012
+    sigma_reference_depth_m: 0.4      # Nguyen 2012
+    sigma_angle_m: 0.0001             # Nguyen 2012, grazing-angle term (at 1 m)
+    baseline_m: 0.075                 # projector to IR camera, Kinect v1 7.5 cm (Khoshelham 2012)
+    disparity_step_px: 0.125          # 1/8 px: depth steps 3.0 mm at 1 m, 12 mm at 2 m
+    edge_jump_fraction: 0.03          # ours: a jump of 3 % of z (3 cm at 1 m) is an edge
+    edge_width_px: 2                  # ours: 2 px without depth on each side of an edge
+    max_incidence_deg: 80.0           # ours: no return at grazing angles beyond 80 deg
 
 # Surfaces lower than this are low: their own pregrasp, base reach and primitives
 # (skills/surface.py; the library's `surface: low` rules). The paper used a lower
@@ -89,4 +108,13 @@ wholebody:
   orientation_gain: 2.0
   task_weights: [1.0, 1.0, 1.0, 0.1, 0.1, 0.1]
   max_hand_speed_mps: 0.15
-  collision_force_N: 40.0
+  # The safety stop from what the HSR senses (world/wholebody/safety.py): the wrist
+  # force's change since the goal started, the lift's and shoulder's servo
+  # efforts, the base bumper. Calibrated on 32 grasp trials, normal against table
+  # hits (docs/wholebody.md, "Safety stop"); configuration swings get higher limits.
+  safety:
+    moving: {wrist_force_N: 8.0, lift_effort_N: 18.0, flex_effort_Nm: 5.0, bumper_force_N: 5.0}
+    configuration: {wrist_force_N: 45.0, lift_effort_N: 100.0, flex_effort_Nm: 40.0, bumper_force_N: 5.0}
+    ease_back_s: 0.3        # after a stop, back to the pose of this long before
+    ease_max_s: 0.5
+    ease_speed_mps: 0.05

@@ -1,10 +1,13 @@
 """Campaign reports: the paper's Table 1 layout, intervals, reasons, plots.
 
 :func:`write_report` reads ``DIR/trials.jsonl`` and writes ``DIR/report.md`` with
-successes per object and surface beside the reference numbers, totals with Wilson
-95% score intervals, the failure reasons per cell, how often the robot's own
-failure reason agreed with the referee's, and two plots: a success heatmap and
-planned-versus-executed grasp-point paths (like the paper's Fig. 6).
+its provenance (:mod:`executive.campaign.provenance`), successes per object and
+surface beside the reference numbers with what ten trials per cell can and cannot
+tell apart, totals with Wilson 95% score intervals (``scipy.stats.binomtest``),
+the sum over the cells of ``|ours - reference|``, the failure reasons per cell, how
+often the robot knew what happened (grasp and collision agreement, kept apart:
+:mod:`executive.campaign.agreement`), and three plots
+(:mod:`executive.campaign.plots`).
 
 A trial counts as a success when the *referee* (ground truth) says so, as in the
 paper; the robot's own verdict is compared with it, not used for the table.
@@ -12,17 +15,27 @@ paper; the robot's own verdict is compared with it, not used for the table.
 
 from __future__ import annotations
 
-import math
 import os
 from collections import Counter, defaultdict
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
+from executive.campaign.agreement import (
+    collision_agreement,
+    finished,
+    grasp_agreement,
+)
 from executive.campaign.compare import PairedComparison, compare_campaigns
+from executive.campaign.plots import (
+    TableLayout,
+    plot_difference,
+    plot_paths,
+    plot_success,
+)
+from executive.campaign.provenance import provenance_lines
 from executive.campaign.results import (
     RESULTS_FILE,
     TrialResult,
@@ -31,7 +44,6 @@ from executive.campaign.results import (
     results_file,
 )
 from executive.campaign.spec import CampaignSpec
-from executive.trial.judge import outcome_class
 from executive.trial.record import TrialError, TrialRecord
 
 __all__ = (
@@ -56,11 +68,10 @@ class Interval:
 
 
 def wilson_interval(successes: int, trials: int, z: float = _Z95) -> Interval:
-    r"""Wilson score interval for a binomial proportion (Wilson 1927).
+    """Wilson score interval for a binomial proportion (Wilson 1927).
 
-    .. math::
-        \frac{\hat p + \frac{z^2}{2n} \pm z \sqrt{\frac{\hat p(1-\hat p)}{n}
-        + \frac{z^2}{4n^2}}}{1 + \frac{z^2}{n}}
+    ``scipy.stats.binomtest(...).proportion_ci(method="wilson")``, without
+    continuity correction, at the confidence level of ``z``.
 
     Args:
         successes: number of successes, ``0 <= successes <= trials``.
@@ -77,14 +88,28 @@ def wilson_interval(successes: int, trials: int, z: float = _Z95) -> Interval:
         raise ValueError(f"successes {successes} outside [0, {trials}]")
     if trials == 0:
         return Interval(low=0.0, high=1.0)
-    p = successes / trials
-    denom = 1.0 + z * z / trials
-    centre = p + z * z / (2 * trials)
-    half = z * math.sqrt(p * (1 - p) / trials + z * z / (4 * trials * trials))
+    from scipy.stats import binomtest, norm
+
+    level = float(2.0 * norm.cdf(z) - 1.0)
+    ci = binomtest(successes, trials).proportion_ci(
+        confidence_level=level, method="wilson"
+    )
     # At k = 0 and k = n the bounds are exactly 0 and 1; do not let rounding move them.
-    low = 0.0 if successes == 0 else max(0.0, (centre - half) / denom)
-    high = 1.0 if successes == trials else min(1.0, (centre + half) / denom)
+    low = 0.0 if successes == 0 else max(0.0, float(ci.low))
+    high = 1.0 if successes == trials else min(1.0, float(ci.high))
     return Interval(low=low, high=high)
+
+
+def cell_differs(ours: int, n_ours: int, ref: int, n_ref: int) -> float:
+    """Two-sided p of Fisher's exact test: one cell's rate against the reference's.
+
+    The two are independent samples (different robots, placements and days), so
+    the test is on the 2x2 table of successes and failures (``scipy.stats``).
+    """
+    from scipy.stats import fisher_exact
+
+    table = [[ours, n_ours - ours], [ref, n_ref - ref]]
+    return float(fisher_exact(table).pvalue)
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -106,10 +131,6 @@ class CellStats:
     referee_reasons: Mapping[str, int]
 
 
-def _done(results: Iterable[TrialResult]) -> list[TrialRecord]:
-    return [r for r in results if isinstance(r, TrialRecord)]
-
-
 def summarise(results: Iterable[TrialResult]) -> dict[tuple[str, str], CellStats]:
     """Aggregate results per (object, scene).
 
@@ -124,7 +145,7 @@ def summarise(results: Iterable[TrialResult]) -> dict[tuple[str, str], CellStats
         groups[(result.object, result.scene)].append(result)
     cells: dict[tuple[str, str], CellStats] = {}
     for key, group in groups.items():
-        done = _done(group)
+        done = finished(group)
         failed = [r for r in done if not r.referee.success]
         cells[key] = CellStats(
             trials=len(done),
@@ -134,27 +155,6 @@ def summarise(results: Iterable[TrialResult]) -> dict[tuple[str, str], CellStats
             referee_reasons=Counter(r.referee_reason or "unknown" for r in failed),
         )
     return cells
-
-
-def _agreement(results: Sequence[TrialResult]) -> dict[str, Any]:
-    done = _done(results)
-    outcome_agree = sum(r.succeeded == r.referee.success for r in done)
-    both_failed = [r for r in done if not r.succeeded and not r.referee.success]
-    # The robot's reasons are finer than the referee's physical outcomes; compare
-    # the outcome each robot reason means (executive.trial.judge.outcome_class).
-    reason_agree = sum(
-        outcome_class(r.robot_reason) == r.referee_reason for r in both_failed
-    )
-    confusion: Counter[tuple[str, str]] = Counter(
-        (r.robot_reason or "success", r.referee_reason or "success") for r in done
-    )
-    return {
-        "trials": len(done),
-        "outcome_agree": outcome_agree,
-        "both_failed": len(both_failed),
-        "reason_agree": reason_agree,
-        "confusion": confusion,
-    }
 
 
 def _fmt_interval(successes: int, trials: int) -> str:
@@ -219,76 +219,71 @@ def comparison_lines(
     return lines
 
 
-def write_report(
-    out_dir: str | Path,
-    spec: CampaignSpec | None = None,
-    *,
-    plots: bool = True,
-    against: str | Path | None = None,
-) -> Path:
-    """Write ``report.md`` (and PNG plots) for a campaign directory.
+@dataclass(frozen=True, slots=True, kw_only=True)
+class _Layout(TableLayout):
+    """The table's layout and the report's title."""
 
-    Args:
-        out_dir: the campaign directory holding ``trials.jsonl``.
-        spec: the campaign (for the order of rows and the reference numbers);
-            without it the rows come from the results.
-        plots: also write ``success_heatmap.png`` and ``paths.png``.
-        against: another campaign directory on the same seeds: adds the paired
-            comparison (:mod:`executive.campaign.compare`).
+    title: str
 
-    Returns:
-        The path of ``report.md``.
-    """
-    out_dir = Path(out_dir)
-    read = read_results_checked(results_file(out_dir) or out_dir / RESULTS_FILE)
-    results = list(read.records)
-    cells = summarise(results)
-    objects = list(spec.objects) if spec else sorted({k[0] for k in cells})
-    scenes = list(spec.scenes) if spec else sorted({k[1] for k in cells})
-    reference = spec.reference if spec else {}
-    ref_label = spec.reference_label if spec else "reference"
-    ref_trials = spec.reference_trials if spec else 10
-    title = spec.name if spec else out_dir.name
-    empty = CellStats(
-        trials=0, successes=0, errors=0, robot_reasons={}, referee_reasons={}
+
+def _layout(
+    spec: CampaignSpec | None, cells: Mapping[tuple[str, str], CellStats], name: str
+) -> _Layout:
+    return _Layout(
+        title=spec.name if spec else name,
+        objects=list(spec.objects) if spec else sorted({k[0] for k in cells}),
+        scenes=list(spec.scenes) if spec else sorted({k[1] for k in cells}),
+        reference=spec.reference if spec else {},
+        ref_label=spec.reference_label if spec else "reference",
+        ref_trials=spec.reference_trials if spec else 10,
     )
 
-    lines = [f"# Campaign report: {title}", ""]
-    lines.append(
-        f"{len(results)} trial records; success is judged by the referee (ground "
-        "truth: the object is held after the retreat and the robot did not hit the "
-        "table hard), as in the paper."
-    )
-    if read.damaged:
-        lines.append(
-            f"{len(read.damaged)} damaged line(s) of {RESULTS_FILE} skipped (line "
-            f"{', '.join(map(str, read.damaged))}); `lucy campaign` runs their "
-            "trials again."
-        )
-    lines.append("")
+
+_EMPTY = CellStats(
+    trials=0, successes=0, errors=0, robot_reasons={}, referee_reasons={}
+)
+
+#: A cell's rate differs from the reference's "beyond noise" below this p.
+_CELL_ALPHA = 0.05
+
+
+def _table_lines(cells: Mapping[tuple[str, str], CellStats], lay: _Layout) -> list[str]:
+    """The Table-1 layout with totals, the cell-level noise note and the distance."""
+    lines: list[str] = []
     header = ["object"]
-    for scene in scenes:
-        header += [f"{scene} (ours)", f"{scene} ({ref_label})"]
+    for scene in lay.scenes:
+        header += [f"{scene} (ours)", f"{scene} ({lay.ref_label})"]
     lines.append("| " + " | ".join(header) + " |")
     lines.append("|" + " --- |" * len(header))
-    totals = {s: [0, 0, 0] for s in scenes}  # ours successes, ours trials, ref
-    for obj in objects:
+    totals = {s: [0, 0, 0] for s in lay.scenes}  # ours successes, ours trials, ref
+    distance, compared, beyond = 0, 0, []
+    for obj in lay.objects:
         row = [obj]
-        for scene in scenes:
-            cell = cells.get((obj, scene), empty)
-            ref = reference.get(obj, {}).get(scene)
+        for scene in lay.scenes:
+            cell = cells.get((obj, scene), _EMPTY)
+            ref = lay.reference.get(obj, {}).get(scene)
             err = f" ({cell.errors} err)" if cell.errors else ""
-            row.append(f"{cell.successes} / {cell.trials}{err}")
-            row.append("-" if ref is None else f"{ref} / {ref_trials}")
+            mark = ""
+            if ref is not None and cell.trials:
+                distance += abs(cell.successes - ref)
+                compared += 1
+                p = cell_differs(cell.successes, cell.trials, ref, lay.ref_trials)
+                if p < _CELL_ALPHA:
+                    mark = " *"
+                    beyond.append(f"{obj} on {scene} (p = {p:.2g})")
+            row.append(f"{cell.successes} / {cell.trials}{err}{mark}")
+            row.append("-" if ref is None else f"{ref} / {lay.ref_trials}")
             totals[scene][0] += cell.successes
             totals[scene][1] += cell.trials
             totals[scene][2] += 0 if ref is None else ref
         lines.append("| " + " | ".join(row) + " |")
     total_row = ["**total**"]
-    for scene in scenes:
+    for scene in lay.scenes:
         s, n, r = totals[scene]
         total_row.append(f"**{s} / {n}** {_fmt_interval(s, n)}")
-        n_ref = ref_trials * sum(1 for o in objects if scene in reference.get(o, {}))
+        n_ref = lay.ref_trials * sum(
+            1 for o in lay.objects if scene in lay.reference.get(o, {})
+        )
         total_row.append(
             f"**{r} / {n_ref}** {_fmt_interval(r, n_ref)}" if n_ref else "-"
         )
@@ -296,14 +291,41 @@ def write_report(
     lines.append("")
     lines.append("Brackets: Wilson 95% score intervals of the success rate.")
     lines.append("")
-
-    lines.append("## Failure reasons per cell")
+    n_cell = max((c.trials for c in cells.values()), default=0)
+    if n_cell:
+        half = wilson_interval(n_cell // 2, n_cell)
+        lines.append(
+            f"**Uncertainty per cell.** A cell holds {n_cell} trials: its 95% "
+            f"interval is wide (at {n_cell // 2} / {n_cell}: [{half.low:.2f}, "
+            f"{half.high:.2f}]), so single cells differ by chance by several "
+            "successes; read the totals and the pattern, not one cell."
+        )
+    if compared:
+        lines.append(
+            f"Cells marked * differ from the {lay.ref_label}'s beyond that noise "
+            f"(Fisher's exact test of the two cells' counts, p < {_CELL_ALPHA}, not "
+            f"corrected for the {compared} tests): "
+            + (", ".join(beyond) if beyond else "none")
+            + "."
+        )
+        lines.append("")
+        lines.append(
+            f"**Distance from the {lay.ref_label}:** the sum over the {compared} "
+            f"cells of |ours - {lay.ref_label}| is **{distance}** successes."
+        )
     lines.append("")
+    return lines
+
+
+def _reason_lines(
+    cells: Mapping[tuple[str, str], CellStats], lay: _Layout
+) -> list[str]:
+    lines = ["## Failure reasons per cell", ""]
     lines.append("| object | scene | failed | robot's reasons | referee's reasons |")
     lines.append("| --- | --- | --- | --- | --- |")
-    for obj in objects:
-        for scene in scenes:
-            cell = cells.get((obj, scene), empty)
+    for obj in lay.objects:
+        for scene in lay.scenes:
+            cell = cells.get((obj, scene), _EMPTY)
             failed = cell.trials - cell.successes
             if failed == 0 and cell.errors == 0:
                 continue
@@ -312,62 +334,95 @@ def write_report(
                 f"| {_fmt_reasons(cell.referee_reasons)} |"
             )
     lines.append("")
+    return lines
 
-    agree = _agreement(results)
-    lines.append("## Does the robot know when it failed?")
+
+def _agreement_lines(results: Sequence[TrialResult]) -> list[str]:
+    lines = ["## Does the robot know when it failed?", ""]
+    agree = grasp_agreement(results)
+    lines.append("### Grasp outcome")
     lines.append("")
-    n = agree["trials"]
-    if n:
+    if agree.trials:
         lines.append(
             f"- Outcome (robot's status vs referee's verdict) agreed in "
-            f"{agree['outcome_agree']} / {n} trials "
-            f"{_fmt_interval(agree['outcome_agree'], n)}."
+            f"{agree.outcome_agree} / {agree.trials} trials "
+            f"{_fmt_interval(agree.outcome_agree, agree.trials)}."
         )
-    if agree["both_failed"]:
+    if agree.both_failed:
         lines.append(
             f"- Where both say failure, the robot's reason meant the referee's outcome "
-            f"in {agree['reason_agree']} / {agree['both_failed']} trials (a failure "
+            f"in {agree.reason_agree} / {agree.both_failed} trials (a failure "
             "before the object was held, such as not_detected or missed_grasp, means "
             "not_grasped)."
         )
     lines.append("")
     lines.append("| robot says | referee says | trials |")
     lines.append("| --- | --- | --- |")
-    for (robot, ref), count in sorted(agree["confusion"].items()):
+    for (robot, ref), count in sorted(agree.confusion.items()):
         lines.append(f"| {robot} | {ref} | {count} |")
     lines.append("")
-
-    timed = [r for r in _done(results) if r.wall_time_s > 0.0]
-    if timed:
-        sim = np.array([r.sim_time_s for r in timed])
-        wall = np.array([r.wall_time_s for r in timed])
-        travel = np.array([r.base_travel_m for r in timed])
-        lines.append("## Time and motion")
-        lines.append("")
+    hits = collision_agreement(results)
+    lines.append("### Collisions: the safety stop against the referee")
+    lines.append("")
+    lines.append(
+        "The robot's safety stop reads what the real HSR senses (wrist force-torque "
+        "sensor, joint efforts, base bumper); the referee judges a strong collision "
+        "from MuJoCo's contact forces between the robot and the furniture. Neither "
+        "reads the other."
+    )
+    lines.append("")
+    lines.append("| | referee: strong collision | referee: none |")
+    lines.append("| --- | --- | --- |")
+    lines.append(
+        f"| robot stopped | {hits.agreed} | {hits.false_stops} false stops "
+        f"({hits.false_light} on a lighter touch of the furniture, "
+        f"{hits.false_none} without robot-furniture contact) |"
+    )
+    lines.append(
+        f"| robot did not stop | {hits.missed} missed stops | "
+        f"{hits.trials - hits.agreed - hits.false_stops - hits.missed} |"
+    )
+    lines.append("")
+    if hits.missed_ids:
         lines.append(
-            f"- Sim time per trial: mean {sim.mean():.1f} s (max {sim.max():.1f} s); "
-            f"wall time per trial in its worker: mean {wall.mean():.2f} s "
-            f"(max {wall.max():.2f} s): {sim.sum() / wall.sum():.1f}x faster than "
-            "real time."
-        )
-        whole_body = sum(1 for r in timed if r.paths.min_m_cap < 1.0)
-        lines.append(
-            f"- Base travel (alignment, whole-body motion, retreat): mean "
-            f"{travel.mean():.3f} m. Whole-body motion (m_cap < 1, the base joining "
-            f"the arm) happened in {whole_body} / {len(timed)} trials; the others "
-            "were reached by the arm alone after alignment."
+            "Missed stops: " + ", ".join(f"`{i}`" for i in hits.missed_ids) + "."
         )
         lines.append("")
+    return lines
 
+
+def _time_lines(results: Sequence[TrialResult]) -> list[str]:
+    timed = [r for r in finished(results) if r.wall_time_s > 0.0]
+    if not timed:
+        return []
+    sim = np.array([r.sim_time_s for r in timed])
+    wall = np.array([r.wall_time_s for r in timed])
+    travel = np.array([r.base_travel_m for r in timed])
+    whole_body = sum(1 for r in timed if r.paths.min_m_cap < 1.0)
+    return [
+        "## Time and motion",
+        "",
+        f"- Sim time per trial: mean {sim.mean():.1f} s (max {sim.max():.1f} s); "
+        f"wall time per trial in its worker: mean {wall.mean():.2f} s "
+        f"(max {wall.max():.2f} s): {sim.sum() / wall.sum():.1f}x faster than "
+        "real time.",
+        f"- Base travel (alignment, whole-body motion, retreat): mean "
+        f"{travel.mean():.3f} m. Whole-body motion (m_cap < 1, the base joining "
+        f"the arm) happened in {whole_body} / {len(timed)} trials; the others "
+        "were reached by the arm alone after alignment.",
+        "",
+    ]
+
+
+def _lost_lines(results: Sequence[TrialResult], out_dir: Path) -> list[str]:
+    lines: list[str] = []
     errors = [r for r in results if isinstance(r, TrialError)]
     if errors:
-        lines.append("## Errors")
-        lines.append("")
+        lines += ["## Errors", ""]
         for error in errors:
             lines.append(f"- `{error.trial_id}`: {error.error_type}: {error.message}")
         lines.append("")
-
-    lost = [r for r in _done(results) if not r.referee.success]
+    lost = [r for r in finished(results) if not r.referee.success]
     if lost:
         lines.append("## Failed trials, and how to replay them")
         lines.append("")
@@ -391,115 +446,79 @@ def write_report(
                 f"{record.referee_reason} | `{command}` |"
             )
         lines.append("")
+    return lines
 
+
+def write_report(
+    out_dir: str | Path,
+    spec: CampaignSpec | None = None,
+    *,
+    plots: bool = True,
+    against: str | Path | None = None,
+) -> Path:
+    """Write ``report.md`` (and PNG plots) for a campaign directory.
+
+    Args:
+        out_dir: the campaign directory holding ``trials.jsonl``.
+        spec: the campaign (for the order of rows and the reference numbers);
+            without it the rows come from the results.
+        plots: also write the heatmaps and ``paths.png``.
+        against: another campaign directory on the same seeds: adds the paired
+            comparison (:mod:`executive.campaign.compare`).
+
+    Returns:
+        The path of ``report.md``.
+    """
+    out_dir = Path(out_dir)
+    read = read_results_checked(results_file(out_dir) or out_dir / RESULTS_FILE)
+    results = list(read.records)
+    cells = summarise(results)
+    lay = _layout(spec, cells, out_dir.name)
+
+    lines = [f"# Campaign report: {lay.title}", ""]
+    lines.append(
+        f"{len(results)} trial records; success is judged by the referee (ground "
+        "truth: the object is held after the retreat and the robot did not hit the "
+        "table hard), as in the paper."
+    )
+    if read.damaged:
+        lines.append(
+            f"{len(read.damaged)} damaged line(s) of {RESULTS_FILE} skipped (line "
+            f"{', '.join(map(str, read.damaged))}); `lucy campaign` runs their "
+            "trials again."
+        )
+    lines.append("")
+    lines += _table_lines(cells, lay)
+    lines += provenance_lines(out_dir, finished(results))
+    lines += _reason_lines(cells, lay)
+    lines += _agreement_lines(results)
+    lines += _time_lines(results)
+    lines += _lost_lines(results, out_dir)
     if against is not None:
         other = Path(against)
         other_results = read_results(results_file(other) or other / RESULTS_FILE)
         comparison = compare_campaigns(results, other_results)
-        lines += comparison_lines(comparison, label_a=title, label_b=other.name)
-
+        lines += comparison_lines(comparison, label_a=lay.title, label_b=other.name)
     if plots and results:
-        heatmap = _plot_heatmap(
-            out_dir,
-            cells=cells,
-            objects=objects,
-            scenes=scenes,
-            reference=reference,
-            ref_trials=ref_trials,
-        )
-        paths = _plot_paths(out_dir, results)
-        lines.append("## Plots")
-        lines.append("")
-        lines.append(f"![success heatmap]({heatmap.name})")
-        if paths is not None:
-            lines.append("")
-            lines.append(f"![planned vs executed]({paths.name})")
-        lines.append("")
-
+        lines += _plot_lines(out_dir, cells, lay, finished(results))
     report = out_dir / "report.md"
     report.write_text("\n".join(lines), encoding="utf-8")
     return report
 
 
-def _plot_heatmap(
+def _plot_lines(
     out_dir: Path,
-    *,
     cells: Mapping[tuple[str, str], CellStats],
-    objects: Sequence[str],
-    scenes: Sequence[str],
-    reference: Mapping[str, Mapping[str, int]],
-    ref_trials: int,
-) -> Path:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    columns = [*scenes, *(f"{s}\n(ref)" for s in scenes)] if reference else list(scenes)
-    rates = np.full((len(objects), len(columns)), np.nan)
-    labels: list[list[str]] = [["" for _ in columns] for _ in objects]
-    for i, obj in enumerate(objects):
-        for j, scene in enumerate(scenes):
-            cell = cells.get((obj, scene))
-            if cell and cell.trials:
-                rates[i, j] = cell.successes / cell.trials
-                labels[i][j] = f"{cell.successes}/{cell.trials}"
-            if reference:
-                ref = reference.get(obj, {}).get(scene)
-                if ref is not None:
-                    rates[i, len(scenes) + j] = ref / ref_trials
-                    labels[i][len(scenes) + j] = f"{ref}/{ref_trials}"
-    fig, ax = plt.subplots(
-        figsize=(2.0 + 1.6 * len(columns), 0.9 + 0.35 * len(objects))
-    )
-    image = ax.imshow(rates, cmap="RdYlGn", vmin=0.0, vmax=1.0, aspect="auto")
-    ax.set_xticks(range(len(columns)), columns)
-    ax.set_yticks(range(len(objects)), objects)
-    for i in range(len(objects)):
-        for j in range(len(columns)):
-            ax.text(j, i, labels[i][j], ha="center", va="center", fontsize=8)
-    fig.colorbar(image, ax=ax, label="success rate")
-    ax.set_title("Grasp success per object and surface")
-    fig.tight_layout()
-    path = out_dir / "success_heatmap.png"
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
-
-
-def _plot_paths(out_dir: Path, results: Sequence[TrialResult]) -> Path | None:
-    """Planned vs executed grasp-point paths per axis (paper Fig. 6), one per scene."""
-    with_paths = [r for r in _done(results) if r.paths.executed]
-    if not with_paths:
-        return None
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    # One trial per scene, the first in file order: a readable figure, not a tangle.
-    chosen: dict[str, TrialRecord] = {}
-    for record in with_paths:
-        chosen.setdefault(record.scene, record)
-    fig, axes = plt.subplots(
-        len(chosen), 3, figsize=(12, 3.2 * len(chosen)), squeeze=False
-    )
-    for row, (_scene, record) in enumerate(sorted(chosen.items())):
-        paths = record.paths
-        t = np.asarray(paths.t or range(len(paths.executed)), dtype=float)
-        planned = np.asarray(paths.planned, dtype=float)
-        executed = np.asarray(paths.executed, dtype=float)
-        for axis, name in enumerate("xyz"):
-            ax = axes[row][axis]
-            if planned.size:
-                ax.plot(t[: len(planned)], planned[:, axis], "--", label="planned")
-            ax.plot(t[: len(executed)], executed[:, axis], label="executed")
-            ax.set_title(f"{record.trial_id}: {name}")
-            ax.set_xlabel("time [s]")
-            ax.set_ylabel(f"{name} [m]")
-            ax.legend(fontsize=8)
-    fig.tight_layout()
-    path = out_dir / "paths.png"
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    lay: _Layout,
+    records: Sequence[TrialRecord],
+) -> list[str]:
+    lines = ["## Plots", ""]
+    lines.append(f"![success heatmap]({plot_success(out_dir, cells, lay).name})")
+    difference = plot_difference(out_dir, cells, lay)
+    if difference is not None:
+        lines += ["", f"![ours minus {lay.ref_label}]({difference.name})"]
+    paths = plot_paths(out_dir, records)
+    if paths is not None:
+        lines += ["", f"![planned vs executed]({paths.name})"]
+    lines.append("")
+    return lines

@@ -10,11 +10,13 @@ second run resumes where the first stopped. A trial that raises becomes a
 from __future__ import annotations
 
 import concurrent.futures as cf
+import contextlib
 import multiprocessing
 import sys
 import time
 import traceback
 from collections.abc import Callable, Iterable
+from contextlib import AbstractContextManager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
@@ -109,6 +111,7 @@ def run_campaign(
     backend: Backend = "process",
     address: str | None = None,
     progress: bool = True,
+    manifest: AbstractContextManager[object] | None = None,
 ) -> CampaignSummary:
     """Run the campaign's unfinished trials and append their results.
 
@@ -124,6 +127,8 @@ def run_campaign(
         address: a Ray cluster address (``ray://...`` or ``auto``); ``None``
             starts a local Ray instance.
         progress: show a progress bar on stderr.
+        manifest: entered while the directory is locked, around the trials: the
+            run's provenance (:class:`executive.campaign.provenance.record_run`).
 
     Returns:
         What this call did.
@@ -138,7 +143,7 @@ def run_campaign(
     ids = [t.trial_id for t in all_trials]
     if len(set(ids)) != len(ids):
         raise InputError("the campaign has duplicate trial ids")
-    with CampaignLock(out_dir):
+    with CampaignLock(out_dir), manifest or contextlib.nullcontext():
         return _run_locked(
             all_trials,
             out_dir,

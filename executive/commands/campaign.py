@@ -93,6 +93,8 @@ def _run(args: argparse.Namespace) -> int:
         run_campaign_trial,
         write_report,
     )
+    from executive.campaign.provenance import record_run
+    from executive.campaign.spec import resolve_library, resolve_task
     from executive.campaign.validate import validate_campaign
 
     _check_out(args.out)
@@ -110,6 +112,16 @@ def _run(args: argparse.Namespace) -> int:
     )
     if args.limit is not None:
         trials = trials[: args.limit]
+    manifest = record_run(
+        args.out,
+        spec,
+        campaign_file=args.file,
+        task=resolve_task(spec, args.file),
+        library=args.library or resolve_library(spec, args.file),
+        workers=args.workers,
+        backend=args.backend,
+        limit=args.limit,
+    )
     summary = run_campaign(
         trials,
         args.out,
@@ -118,6 +130,7 @@ def _run(args: argparse.Namespace) -> int:
         backend=args.backend,
         address=args.address,
         progress=not args.no_progress,
+        manifest=manifest,
     )
     for line in summary.damaged_lines:
         print(

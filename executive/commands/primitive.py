@@ -7,6 +7,7 @@ import datetime
 import math
 from collections.abc import Sequence
 from pathlib import Path
+from typing import get_args
 
 import numpy as np
 from numpy.typing import NDArray
@@ -16,15 +17,18 @@ from common.paths import REPO_ROOT
 from common.version import __version__
 from executive.commands.arguments import bounded_float, bounded_int, output_path
 from primitives import (
+    DEFAULT_ALPHA_X,
     DEFAULT_FRAME,
     DEFAULT_N_BASIS,
     DMP,
     FORMULATIONS,
+    PAPER_ALPHA_X,
     REGRESSIONS,
     Demonstration,
     LearningOptions,
     Provenance,
     Trajectory,
+    WidthRule,
     load_demonstration,
     load_primitive,
     save_primitive,
@@ -84,6 +88,29 @@ def register(
         choices=REGRESSIONS,
         default="ridge",
         help="ridge over all bases (default) or per-basis lwr (the paper's)",
+    )
+    learn.add_argument(
+        "--alpha-x",
+        type=bounded_float(1e-3, 100.0),
+        default=DEFAULT_ALPHA_X,
+        metavar="A",
+        help=f"phase decay rate (default ln 100 = {DEFAULT_ALPHA_X:.3f}: the phase "
+        f"ends at 0.01; the paper's code used {PAPER_ALPHA_X:g})",
+    )
+    learn.add_argument(
+        "--widths",
+        choices=get_args(WidthRule),
+        default="overlap",
+        help="basis widths: half-height at the neighbours' centres (default) or "
+        "the paper's N^1.5 / (c_i alpha_x)",
+    )
+    learn.add_argument(
+        "--samples",
+        type=bounded_int(2, 100_000),
+        default=None,
+        metavar="N",
+        help="resample each demonstration to N points before fitting (default: "
+        "as recorded; the paper used 100)",
     )
     learn.add_argument(
         "--frame",
@@ -192,7 +219,9 @@ def _learn(args: argparse.Namespace) -> int:
         formulation=args.formulation,
         dims=first.dims,
         frame=frame,
-        learning=LearningOptions(regression=args.regression),
+        alpha_x=args.alpha_x,
+        width_rule=args.widths,
+        learning=LearningOptions(regression=args.regression, n_samples=args.samples),
         provenance=provenance,
     )
     path = save_primitive(dmp, args.out)

@@ -55,6 +55,7 @@ __all__ = (
     "PLOT_GRIPPER",
     "PLOT_HAND",
     "PLOT_JOINTS",
+    "PLOT_SAFETY",
     "PLOT_TORQUE",
     "PLOT_VIEWS",
     "PLOT_WHOLEBODY",
@@ -84,6 +85,7 @@ PLOT_HAND = "plots/hand"
 PLOT_WHOLEBODY = "plots/wholebody"
 PLOT_FORCES = "plots/forces"
 PLOT_TORQUE = "plots/torque"
+PLOT_SAFETY = "plots/safety"
 PLOT_GRIPPER = "plots/gripper"
 PLOT_FINGERS = "plots/fingers"
 PLOT_BASE_VELOCITY = "plots/base_velocity"
@@ -102,7 +104,8 @@ CONTACT_WINDOW_S = 0.099
 
 #: One time-series view per quantity: (entity root, view name with units).
 PLOT_VIEWS: tuple[tuple[str, str], ...] = (
-    (PLOT_FORCES, "forces [N]: wrist, robot-environment, safety stop"),
+    (PLOT_FORCES, "forces [N]: wrist; true robot-furniture contact"),
+    (PLOT_SAFETY, "safety stop: arm efforts [N, N m] and bumper [N] with limits"),
     (PLOT_HAND, "hand path planned vs executed [m]"),
     (PLOT_WHOLEBODY, "m_cap, sigma_min with sigma_l, sigma_h [1]"),
     (PLOT_FINGERS, "finger contact forces [N]"),

@@ -93,7 +93,7 @@ def open_trial_recording(
         observers: tuple[RunObserver, ...] = (
             TreeRecorder(recording),
             SceneRecorder(recording, sim, referee, fine_period_s=params.period_s),
-            SensingRecorder(recording, sim, robot.hsr, params),
+            SensingRecorder(recording, sim, robot.hsr, params, referee=referee),
             WorldRecorder(
                 recording, sim=sim, hsr=robot.hsr, trace=trace, params=params
             ),

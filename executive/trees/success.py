@@ -70,9 +70,10 @@ class Thresholds:
 
     Attributes:
         strong_collision_N: a contact force between the robot and the table (or
-            anything else fixed) above this is a strong collision [N]; the same
-            40 N at which the robot's own safety stop triggers, as the paper
-            counted collisions that triggered a safety stop.
+            anything else fixed) above this is a strong collision [N], judged
+            from MuJoCo's contact forces, independently of the robot's own safety
+            stop (which reads only the wrist sensor, the joint efforts and the
+            bumper; ``wholebody.safety`` in the robot file).
         placed_min_move_m: a placed object must have moved at least this far from
             where it was picked up [m].
         upright_cos: a placed object stands when its up axis is within

@@ -80,7 +80,6 @@ def build_rig(scene: str, obj: str, library: str | None = None) -> Rig:
     )
 
 
-@functools.lru_cache(maxsize=_CACHED_RIGS)
 def cached_rig(scene: str, obj: str, library: str | None = None) -> Rig:
     """A rig this process keeps for reuse across trials (same as :func:`build_rig`).
 
@@ -92,4 +91,11 @@ def cached_rig(scene: str, obj: str, library: str | None = None) -> Rig:
     Returns:
         The process's rig for that pair and library.
     """
+    # One key form for every call (an lru_cache keys f(a, b) and f(a, b, None)
+    # apart, which built a second rig for the same scene).
+    return _cached_rig(scene, obj, library)
+
+
+@functools.lru_cache(maxsize=_CACHED_RIGS)
+def _cached_rig(scene: str, obj: str, library: str | None) -> Rig:
     return build_rig(scene, obj, library)

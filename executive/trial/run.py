@@ -102,6 +102,7 @@ def run_trial(
     streams = TrialStreams.from_seed(request.seed)
     reset = sim.reset(streams.placement, placement=faulty_placement(request.faults))
     robot = faulty_robot(rig.robot, request.faults)
+    robot.hsr.seed_sensing(streams.sensing)
     root = build_tree(spec, registry)
     context = SkillContext(clock=SimClock(sim), rng=streams.skills_rng(), robot=robot)
     judge = TrialJudge(robot.hsr, rig.referee, JudgeParams())

@@ -96,10 +96,18 @@ def test_every_object_runs_and_failures_are_explained(scene: str, obj: str) -> N
         assert record.referee.reason is not None
 
 
+#: A real touch of the furniture, by the referee's contact forces [N].
+TOUCH_N = 5.0
+
+
 def test_glass_shelf_under_the_path_is_a_collision() -> None:
+    # The hand meets the invisible shelf; the wrist sensor stops the approach
+    # before the contact becomes a strong collision.
     record = _trial("dining_table_glass_shelf", "noodle_box", 0)
     assert record.failure.reason == "collision", record.failure
-    assert record.referee.reason == "collision"
+    assert "wrist force" in record.failure.message
+    assert TOUCH_N < record.referee.max_table_force_N
+    assert not record.referee.success
 
 
 def test_offset_pose_estimate_is_a_missed_grasp() -> None:
@@ -115,7 +123,8 @@ def test_low_pose_estimate_hits_the_table() -> None:
         "dining_table", "noodle_box", 0, faults=Faults(pose_offset_m=(0.0, 0.0, -0.05))
     )
     assert record.failure.reason == "collision", record.failure
-    assert record.referee.reason == "collision"
+    assert TOUCH_N < record.referee.max_table_force_N
+    assert not record.referee.success
 
 
 def test_empty_table_is_not_detected() -> None:

@@ -78,7 +78,7 @@ def test_the_mug_is_placed_on_the_dining_table() -> None:
 
 
 def test_a_dropped_bottle_is_knocked_over_and_the_referee_agrees() -> None:
-    record = _trial("dining_table", "shampoo_bottle", 1, release_height_m=0.15)
+    record = _trial("dining_table", "shampoo_bottle", 2, release_height_m=0.15)
     assert record.status == "failure"
     failure = record.failure
     assert failure is not None
@@ -92,7 +92,7 @@ def test_an_object_lost_while_carried_is_a_slip_for_both() -> None:
     # The pringles can turns between the fingers on the way to the place and slides
     # out of the closed gripper: the robot sees it before releasing, and the referee
     # sees it leave fingers that were not opening.
-    record = _trial("dining_table", "pringles_can", 0)
+    record = _trial("dining_table", "pringles_can", 2)
     failure = record.failure
     assert failure is not None
     assert failure.reason == "slip", failure

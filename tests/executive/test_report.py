@@ -10,7 +10,17 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from executive.campaign import CampaignSpec, summarise, wilson_interval, write_report
+from common import InputError
+from executive.campaign import (
+    CampaignSpec,
+    load_campaign,
+    resolve_task,
+    summarise,
+    wilson_interval,
+    write_report,
+)
+from executive.campaign.agreement import collision_agreement
+from executive.campaign.provenance import file_sha256, read_manifest, record_run
 from executive.recording.motion_trace import MotionPaths
 from executive.trial import TrialError, TrialRecord, TrialRequest
 from skills.failure import FailureReason
@@ -106,3 +116,134 @@ def test_report_table_reasons_and_agreement(tmp_path: Path) -> None:
     assert (tmp_path / "success_heatmap.png").stat().st_size > 1000
     assert (tmp_path / "paths.png").stat().st_size > 1000
     assert "`coffee_table/mug/01`: X: bad" in text
+
+
+def _cell(obj: str, scene: str, successes: int, n: int = 10) -> list[TrialRecord]:
+    return [
+        _record(
+            obj,
+            scene,
+            i,
+            ok=i < successes,
+            robot=None if i < successes else "slip",
+            ref=None if i < successes else "slip",
+        )
+        for i in range(n)
+    ]
+
+
+def _write(tmp_path: Path, records: list[TrialRecord]) -> None:
+    (tmp_path / "trials.jsonl").write_text(
+        "".join(json.dumps(r.to_json()) + "\n" for r in records)
+    )
+
+
+def test_distance_from_the_paper_and_cells_beyond_noise(tmp_path: Path) -> None:
+    records = [
+        *_cell("mug", "dining_table", 0),  # paper 10: far beyond ten trials' noise
+        *_cell("mug", "coffee_table", 6),  # paper 8: within it
+        *_cell("cup", "dining_table", 9),  # paper 9
+        *_cell("cup", "coffee_table", 10),  # paper 7
+    ]
+    _write(tmp_path, records)
+    spec = CampaignSpec(
+        name="t",
+        task="x",
+        scenes=("dining_table", "coffee_table"),
+        objects=("mug", "cup"),
+        seeds=tuple(range(10)),
+        reference={
+            "mug": {"dining_table": 10, "coffee_table": 8},
+            "cup": {"dining_table": 9, "coffee_table": 7},
+        },
+    )
+    text = write_report(tmp_path, spec).read_text()
+    assert "| mug | 0 / 10 * | 10 / 10 | 6 / 10 | 8 / 10 |" in text
+    assert "| cup | 9 / 10 | 9 / 10 | 10 / 10 | 7 / 10 |" in text
+    # 10 + 2 + 0 + 3
+    assert "the sum over the 4 cells of |ours - paper| is **15** successes" in text
+    assert "mug on dining_table (p = " in text
+    assert "Uncertainty per cell" in text and "[0.24, 0.76]" in text
+    assert (tmp_path / "difference_heatmap.png").stat().st_size > 1000
+
+
+def _collision(i: int, *, stopped: bool, force_N: float, strong: bool) -> TrialRecord:
+    record = _record(
+        "mug",
+        "dining_table",
+        i,
+        ok=False,
+        robot="collision" if stopped else "slip",
+        ref="collision" if strong else "not_grasped",
+    )
+    return dataclasses.replace(
+        record,
+        referee=dataclasses.replace(record.referee, max_table_force_N=force_N),
+    )
+
+
+def test_collision_agreement_counts_false_and_missed_stops(tmp_path: Path) -> None:
+    records = [
+        _collision(0, stopped=True, force_N=120.0, strong=True),  # agreed
+        _collision(1, stopped=True, force_N=25.0, strong=False),  # light touch
+        _collision(2, stopped=True, force_N=0.0, strong=False),  # nothing touched
+        _collision(3, stopped=False, force_N=60.0, strong=True),  # missed
+        _collision(4, stopped=False, force_N=0.0, strong=False),  # no collision
+    ]
+    hits = collision_agreement(records)
+    assert (hits.agreed, hits.false_light, hits.false_none, hits.missed) == (
+        1,
+        1,
+        1,
+        1,
+    )
+    assert hits.stops == 3 and hits.strong == 2
+    assert hits.missed_ids == ("dining_table/mug/03",)
+    _write(tmp_path, records)
+    text = write_report(tmp_path).read_text()
+    assert "| robot stopped | 1 | 2 false stops (1 on a lighter touch" in text
+    assert "1 without robot-furniture contact) |" in text
+    assert "| robot did not stop | 1 missed stops | 1 |" in text
+    assert "Missed stops: `dining_table/mug/03`." in text
+    # Grasp agreement stays its own section.
+    assert text.index("### Grasp outcome") < text.index("### Collisions")
+
+
+def test_provenance_without_and_with_a_manifest(tmp_path: Path) -> None:
+    records = _cell("mug", "dining_table", 5)
+    _write(tmp_path, records)
+    text = write_report(tmp_path).read_text()
+    assert "No campaign.json" in text
+    assert "task `t.yaml`" in text and "commit `" in text
+    campaign = tmp_path / "c.yaml"
+    campaign.write_text(
+        "name: c\ntask: tasks/grasp.yaml\nscenes: [dining_table]\n"
+        "objects: [mug]\nseeds: [3, 4]\nargs: {correction: extent}\n"
+    )
+    spec = load_campaign(campaign)
+    stamp = record_run(
+        tmp_path,
+        spec,
+        campaign_file=campaign,
+        task=resolve_task(spec, campaign),
+        library=None,
+        workers=2,
+        backend="process",
+        limit=None,
+    )
+    with stamp as run:
+        assert read_manifest(tmp_path)[-1].finished == ""  # written before trials
+    (done,) = read_manifest(tmp_path)
+    assert done.started == run.started and done.finished >= run.started
+    assert done.campaign_sha256 == file_sha256(campaign)
+    assert done.task == "configs/tasks/grasp.yaml" and done.seeds == (3, 4)
+    assert done.cores >= 1 and done.commit
+    text = write_report(tmp_path).read_text()
+    assert f"`{campaign}` (SHA-256 `{done.campaign_sha256[:16]}`)" in text
+    assert "arguments: correction=extent" in text
+    assert "- Seeds: 3, 4" in text
+    assert "2 worker(s) (process) on" in text
+    # A damaged manifest is a clear error, not a traceback.
+    (tmp_path / "campaign.json").write_text("{not json")
+    with pytest.raises(InputError, match=r"campaign\.json: not a campaign manifest"):
+        write_report(tmp_path)

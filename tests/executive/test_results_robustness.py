@@ -23,6 +23,7 @@ from executive.campaign import (
     run_campaign,
     write_report,
 )
+from executive.campaign.provenance import file_sha256, read_manifest
 from executive.campaign.results import DAMAGED_FILE
 from executive.cli import main
 from tests.executive.campaign_fns import seeded_trial
@@ -168,3 +169,10 @@ def test_kill_mid_campaign_and_resume_loses_nothing(tmp_path: Path) -> None:
     ]
     assert len(results.read_text().splitlines()) == 3
     assert f"({done} already done" in again.stdout
+    # Both invocations are in the provenance: the killed one never finished.
+    killed, resumed = read_manifest(out)
+    assert killed.finished == "" and resumed.finished >= resumed.started
+    assert killed.campaign_sha256 == resumed.campaign_sha256 == file_sha256(path)
+    assert resumed.seeds == (1, 2, 3) and resumed.workers == 1
+    report = (out / "report.md").read_text()
+    assert "Run 1:" in report and "(did not finish)" in report and "Run 2:" in report

@@ -1,9 +1,10 @@
 """A real trial's recording shows the world: read back what a failed trial recorded.
 
-One collision trial (grasp.yaml, dining table, noodle box, seed 0: the forearm hits
-the table top and the safety stop ends the grasp) is recorded once per module and
-read back with Rerun's own reader; the same request unrecorded must give the same
-record. The slow set adds a successful grasp (seed 1) and the screenshot script.
+One collision trial (grasp.yaml, dining table, noodle box, seed 0: the arm hits
+the table top and the safety stop, from the robot's own senses, ends the grasp) is
+recorded once per module and read back with Rerun's own reader; the same request
+unrecorded must give the same record. The slow set adds a successful grasp (seed 1)
+and the screenshot script.
 """
 
 from __future__ import annotations
@@ -148,10 +149,13 @@ def test_the_collision_is_a_contact_point_with_a_force_arrow(
     assert hits, "no robot-environment contact recorded"
     t_hit, origins, vectors = max(hits, key=lambda h: np.linalg.norm(h[2]))
     assert t_hit is not None
-    # Sampled at the control rate while touching: the hit lies within the failing
-    # tick, and its arrow shows the force that tripped the 40 N safety stop.
-    assert record.failure.sim_time_s - 0.1 < t_hit <= record.failure.sim_time_s
-    assert np.linalg.norm(vectors, axis=1).max() / CONTACT_ARROW_M_PER_N > 40.0
+    # Sampled at the control rate while touching: the hardest hit lies within the
+    # two ticks before the robot's own senses stopped it, and its arrow shows the
+    # true force (here a firm touch, stopped before it became a strong collision).
+    assert record.failure.sim_time_s - 0.2 < t_hit <= record.failure.sim_time_s
+    peak_N = np.linalg.norm(vectors, axis=1).max() / CONTACT_ARROW_M_PER_N
+    assert peak_N > 10.0
+    assert peak_N <= record.referee.max_table_force_N + 1e-3
     assert origins[0, 2] == pytest.approx(0.74, abs=0.01), "on the table top"
     labels = dict(
         reader.rows(f"{WORLD_CONTACTS}/robot_environment/forces", "Arrows3D:labels")
@@ -159,13 +163,13 @@ def test_the_collision_is_a_contact_point_with_a_force_arrow(
     assert any("table_top" in label for label in labels[t_hit])
     points = dict(reader.points(f"{WORLD_CONTACTS}/robot_environment/points"))
     assert points[t_hit] == pytest.approx(origins)
-    # Cleared once the robot let go: the next sample has no contact.
-    after = [v for t, _, v in arrows if t is not None and t > t_hit]
-    assert after and len(after[0]) == 0
+    # Cleared once the robot eased off: within half a second there is no contact.
+    after = [v for t, _, v in arrows if t is not None and t_hit < t <= t_hit + 0.5]
+    assert after and len(after[-1]) == 0
 
 
 @pytest.mark.ci_scenario
-def test_wrist_and_safety_stop_forces_are_plotted_with_the_threshold(
+def test_what_the_robot_senses_is_plotted_with_the_safety_limits(
     collision: tuple[TrialRecord, RecordingReader],
 ) -> None:
     record, reader = collision
@@ -177,15 +181,26 @@ def test_wrist_and_safety_stop_forces_are_plotted_with_the_threshold(
     # At the control rate (10 ms), on through the judge's hold.
     assert np.diff(times) == pytest.approx(0.01)
     assert times[-1] > record.sim_time_s + HOLD_S - 0.05
-    _, threshold = reader.scalar_rows("plots/forces/safety_stop")
-    assert np.all(threshold == 40.0)
-    t_env, environment = reader.scalar_rows("plots/forces/environment")
-    assert len(t_env) == len(threshold)
-    peak = int(environment[:, 0].argmax())
-    assert environment[peak, 0] > 40.0
-    assert record.failure is not None
-    assert record.failure.sim_time_s - 0.1 < t_env[peak] <= record.failure.sim_time_s
     assert np.abs(wrist[:, :3]).max() > 0.0
+    # The referee's line and its ground truth, beside what the robot senses.
+    _, strong = reader.scalar_rows("plots/forces/strong_collision")
+    assert np.all(strong == 40.0)
+    t_true, true = reader.scalar_rows("plots/forces/true_contact")
+    assert len(t_true) == len(strong)
+    assert true[:, 0].max() == pytest.approx(record.referee.max_table_force_N, abs=1e-3)
+    # The sensed value that tripped the stop crosses its limit at the failure.
+    assert record.failure is not None
+    limits = cached_rig(SCENE, OBJECT).robot.server.params.safety.moving
+    t_flex, flex = reader.scalar_rows("plots/safety/shoulder_effort")
+    _, flex_limit = reader.scalar_rows("plots/safety/shoulder_effort/limit")
+    assert np.all(flex_limit == limits.flex_effort_Nm)
+    _, lift_limit = reader.scalar_rows("plots/safety/arm_lift_effort/limit")
+    assert np.all(lift_limit == limits.lift_effort_N)
+    # The server stops within the tick before the skill reports the failure.
+    t_fail = record.failure.sim_time_s
+    at_stop = (t_flex > t_fail - 0.1 - 1e-6) & (t_flex <= t_fail + 1e-6)
+    if "shoulder effort" in record.failure.message:
+        assert np.abs(flex[at_stop, 0]).max() > limits.flex_effort_Nm
     _, opening = reader.scalar_rows("plots/gripper/opening")
     assert 0.0 < opening.min() <= opening.max() < 0.2
 

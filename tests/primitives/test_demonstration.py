@@ -26,8 +26,9 @@ HEADER = "t,x,y,z,roll,pitch,yaw"
 #: Relative error of the noise estimate for 300 samples (its deviation is ~6 %).
 NOISE_ESTIMATE_TOL = 0.25
 #: The smoothed motion must be closer to the truth than the samples by this factor
-#: (RMS; over 200 seeds the gain was 1.6 at worst, 3 typically).
-SMOOTHING_GAIN = 1.4
+#: (RMS; over 200 seeds per noise level, 1e-4 to 1e-2, the gain was 1.33 at worst,
+#: at the smallest noise where the spline's bias counts most; 2-3.5 typically).
+SMOOTHING_GAIN = 1.2
 
 
 def _rows(n: int = 20) -> list[str]:

@@ -106,7 +106,8 @@ class SkillDriver:
 
     Args:
         rig: the rig (its Sim is reset here).
-        seed: the trial's seed (placement and the context's generator).
+        seed: the trial's seed (placement, sensor noise and the context's
+            generator).
         placement: a fixed object placement instead of a sampled one.
     """
 
@@ -116,6 +117,9 @@ class SkillDriver:
         self.rig = rig
         self.sim = rig.sim
         self.robot = rig.robot
+        # The noise stream restarts at every reset from the last seed given: give
+        # this trial's, or the noise depends on what ran on the rig before.
+        rig.robot.hsr.seed_sensing(seed)
         self.reset = rig.sim.reset(seed, placement=placement)
         self.context = SkillContext(
             clock=SimClock(rig.sim), rng=np.random.default_rng(seed), robot=rig.robot

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from py_trees.common import Status
 
+from executive.trees.success import Thresholds
 from executive.trial.rig import Rig
 from skills.align import Align, AlignParams
 from skills.detect import Detect
@@ -21,7 +22,6 @@ from tests.skills.robot_rig import (
     HOLD_CHECK_S,
     HOLD_DRIFT_M,
     PARAMS_LINE,
-    SAFE_WITHIN_S,
     STILL_BASE_SPEED,
     STILL_JOINT_SPEED,
     SkillDriver,
@@ -137,38 +137,9 @@ def test_target_out_of_reach_in_time_is_a_timeout(rig: Rig) -> None:
     assert driver.sim.time_s == pytest.approx(2.0, abs=0.2)
 
 
-def test_edge_seen_too_far_drives_into_the_table_and_stops(rig: Rig) -> None:
+def _drive_into_the_table(rig: Rig) -> tuple[SkillDriver, Align]:
     driver = SkillDriver(rig, seed=0)
     # A wrong estimate: the edge 1 m further than it is, so align drives in.
-    wrong = Target(
-        position_world=np.array([1.6, 0.078, 0.78]),
-        table_height_m=0.74,
-        size_m=np.zeros(3),
-        near_edge_world=np.array([NEAR_EDGE_X_M + 1.0, 0.0, 0.74]),
-    )
-    set_target(wrong)
-    align = Align()
-    assert driver.run_skill(align) == Status.FAILURE
-    failure = assert_fresh_failure(align, driver.sim.time_s)
-    assert failure.reason is FailureReason.COLLISION
-    assert "safety stop" in failure.message
-    # The safety stop happened at the table, and the base stays there.
-    pose = rig.robot.hsr.base_pose()
-    assert pose.x_m < NEAR_EDGE_X_M
-    driver.advance(HOLD_CHECK_S)
-    after = rig.robot.hsr.base_pose()
-    assert math.hypot(after.x_m - pose.x_m, after.y_m - pose.y_m) < HOLD_DRIFT_M
-    assert rig.robot.server.state is not GoalState.ACTIVE
-
-
-@pytest.mark.xfail(
-    strict=True,
-    reason="world: after a safety stop the servos hold the pose of impact, so the "
-    "forearm keeps pressing on the table top (~45-85 N, above the 40 N safety "
-    "threshold) and the base and arm chatter (0.01 m/s, 0.1 rad/s); see report",
-)
-def test_after_a_safety_stop_the_robot_does_not_keep_pressing(rig: Rig) -> None:
-    driver = SkillDriver(rig, seed=0)
     set_target(
         Target(
             position_world=np.array([1.6, 0.078, 0.78]),
@@ -179,13 +150,47 @@ def test_after_a_safety_stop_the_robot_does_not_keep_pressing(rig: Rig) -> None:
     )
     align = Align()
     assert driver.run_skill(align) == Status.FAILURE
+    return driver, align
+
+
+def test_edge_seen_too_far_drives_into_the_table_and_stops(rig: Rig) -> None:
+    driver, align = _drive_into_the_table(rig)
+    failure = assert_fresh_failure(align, driver.sim.time_s)
+    assert failure.reason is FailureReason.COLLISION
+    assert "safety stop" in failure.message
+    # The robot's own senses stopped it at the table: it never saw the contact.
+    assert rig.referee.max_robot_table_force_N > 0.0
+    pose = rig.robot.hsr.base_pose()
+    assert pose.x_m < NEAR_EDGE_X_M
+    assert rig.robot.server.state is not GoalState.ACTIVE
+
+
+def test_after_a_safety_stop_the_robot_eases_off_and_stays_safe(rig: Rig) -> None:
+    driver, align = _drive_into_the_table(rig)
     assert align.failure is not None
     assert align.failure.reason is FailureReason.COLLISION
-    driver.advance(SAFE_WITHIN_S)
-    threshold_N = rig.robot.server.params.collision_force_N
-    assert rig.robot.hsr.environment_contact_force_N() < threshold_N
+    ease_max_s = rig.robot.server.params.safety.ease_max_s
+    assert ease_max_s <= 0.5
+    threshold_N = Thresholds().strong_collision_N
+    # Within ease_max_s the contact force (ground truth, which the robot does
+    # not read) falls below the strong-collision threshold, and stays there.
+    t_stop = driver.sim.time_s
+    below_at: float | None = None
+    while driver.sim.time_s < t_stop + ease_max_s + HOLD_CHECK_S:
+        driver.advance(driver.sim.timestep_s * 10)
+        force = rig.referee.robot_environment_force_N()
+        if force < threshold_N and below_at is None:
+            below_at = driver.sim.time_s
+        if below_at is not None:
+            assert force < threshold_N, f"pressing again: {force:.1f} N"
+    assert below_at is not None and below_at - t_stop <= ease_max_s
+    # Then it stands still and holds there.
     motion = robot_motion(rig.robot)
     assert motion.base < STILL_BASE_SPEED and motion.arm < STILL_JOINT_SPEED
+    pose = rig.robot.hsr.base_pose()
+    driver.advance(HOLD_CHECK_S)
+    after = rig.robot.hsr.base_pose()
+    assert math.hypot(after.x_m - pose.x_m, after.y_m - pose.y_m) < HOLD_DRIFT_M
 
 
 def test_preempted_while_driving_leaves_the_robot_safe(rig: Rig) -> None:

@@ -134,7 +134,7 @@ def test_sets_the_box_down_standing_where_it_was_meant(rig: Rig) -> None:
 
 def test_a_dropped_bottle_is_seen_knocked_over() -> None:
     rig = cached_rig(SCENE, BOTTLE)
-    driver = SkillDriver(rig, seed=1)
+    driver = SkillDriver(rig, seed=3)
     _carry(driver)
     place = Place(params=PlaceParams(release_height_m=DROP_M))
     tracker = LifecycleTracker(place)

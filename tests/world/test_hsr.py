@@ -181,10 +181,10 @@ def test_wrist_sensor_reads_the_hand_weight(robot: tuple[Sim, HSR, Referee]) -> 
 def test_robot_hitting_the_table_is_sensed(robot: tuple[Sim, HSR, Referee]) -> None:
     sim, hsr, referee = robot
     sim.reset(0)
-    assert hsr.environment_contact_force_N() == 0.0
+    assert referee.robot_environment_force_N() == 0.0
     hsr.command_base_velocity(0.2, 0.0, 0.0)  # the head meets the table top's edge
     sim.advance(3.5)
-    assert hsr.environment_contact_force_N() > 10.0
+    assert referee.robot_environment_force_N() > 10.0
     assert referee.max_robot_table_force_N > 10.0
     sim.reset(0)
     assert referee.max_robot_table_force_N == 0.0
@@ -203,3 +203,35 @@ def test_joint_state_has_every_commandable_joint(
         GRIPPER_JOINT,
     }
     assert state.time_s == sim.time_s
+
+
+def test_bumper_senses_what_the_base_runs_into(tmp_path) -> None:
+    low = tmp_path / "low.yaml"  # a table top at the base's height
+    low.write_text("extends: dining_table\nname: low\ntable: {top_height_m: 0.13}\n")
+    with Sim.load(low, "salt_box") as sim:
+        hsr = HSR(sim)
+        sim.reset(0)
+        assert hsr.bumper_force_N() == 0.0  # the wheels on the floor do not count
+        hsr.command_base_velocity(0.2, 0.0, 0.0)
+        sim.advance(2.0)
+        assert hsr.bumper_force_N() > 50.0
+
+
+def test_joint_efforts_carry_the_load_not_the_arm(
+    robot: tuple[Sim, HSR, Referee],
+) -> None:
+    sim, hsr, _ = robot
+    sim.reset(0)
+    hsr.hold()
+    sim.advance(0.5)
+    still = hsr.joint_efforts()
+    assert set(still) == set(ARM_JOINTS)
+    # The servos' gravity compensation carries the arm's own weight.
+    assert max(abs(v) for v in still.values()) < 0.5
+    # Swinging the shoulder, its servo works against the arm's inertia.
+    hsr.command_joint_positions({"arm_flex_joint": -1.0})
+    peak = 0.0
+    for _ in range(20):
+        sim.advance(0.01)
+        peak = max(peak, abs(hsr.joint_efforts(("arm_flex_joint",))["arm_flex_joint"]))
+    assert peak > 0.3

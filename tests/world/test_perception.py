@@ -1,7 +1,9 @@
 """Perception on real rendered head-camera frames of the two tables.
 
 The referee gives the truth to compare with; perception itself only gets the
-frames. Tolerances come from bench_perception (20 placements per object).
+frames, with the robot file's depth model (noise, disparity steps, holes).
+Tolerances come from bench_perception (20 placements per object, its "noisy"
+columns).
 """
 
 from __future__ import annotations
@@ -34,19 +36,27 @@ from world.scene.objects import ObjectSpec
 from world.scene.placement import ObjectPlacement
 
 #: Eq. (8) averages the visible surface only: the benchmark's largest mean error
-#: over these objects is 44 mm (noodle box, dining table); 60 mm still catches a
-#: wrong object or a wrong frame.
+#: over these objects is 47 mm (noodle box, dining table; p95 52 mm); 60 mm still
+#: catches a wrong object or a wrong frame.
 EQ8_TOL_M = 0.060
 #: With the extent correction a box whose top is in view is located to within
-#: 1 mm in the benchmark; 5 mm leaves room for other placements.
-EXTENT_BOX_TOL_M = 0.005
-#: Rounded objects keep a bias along the line of sight (hidden far side): 15 mm
-#: at most in the benchmark (light ball, dining table); 20 mm bound.
-EXTENT_ROUND_TOL_M = 0.020
-#: The table top is found within 1 mm (depth-buffer quantisation); 3 mm bound.
+#: 1 mm on rendered depth, 4-5 mm through the depth model (p95 8 mm, noodle box
+#: on the dining table: the noise widens the footprint and lifts the top, the
+#: holes at the top's far edge shorten it); 10 mm bound.
+EXTENT_BOX_TOL_M = 0.010
+#: Rounded objects keep a bias along the line of sight (hidden far side): 19 mm
+#: mean, 21 mm p95 with the depth model (light ball, dining table; 15 mm on
+#: rendered depth); 25 mm bound.
+EXTENT_ROUND_TOL_M = 0.025
+#: The table top is found within 1 mm (the plane averages thousands of noisy
+#: points); 3 mm bound.
 TABLE_TOL_M = 0.003
-#: Identified objects are located like single ones (extent correction).
-IDENTIFIED_TOL_M = 0.020
+#: The box reaches the object's highest point, which the depth noise lifts by
+#: 1-2 standard deviations of the top's points (3-4 mm at 1 m); 6 mm bound.
+BOX_HEIGHT_TOL_M = 0.006
+#: Identified objects are located like single ones (extent correction), the
+#: rounded ones' bias included.
+IDENTIFIED_TOL_M = EXTENT_ROUND_TOL_M
 
 SETTLE_S = 1.0
 
@@ -118,7 +128,9 @@ def test_detects_objects_on_both_tables(
     near = np.linalg.norm(a.centroid_world[:2] - camera[:2])
     assert near < np.linalg.norm(truth[:2] - camera[:2])
     assert a.centroid_world[2] > truth[2]
-    assert b.box.size_m[2] == pytest.approx(_height(sim.scene.obj), abs=TABLE_TOL_M)
+    assert b.box.size_m[2] == pytest.approx(
+        _height(sim.scene.obj), abs=BOX_HEIGHT_TOL_M
+    )
 
 
 def test_same_frame_and_seed_give_the_same_detection(kin: HSRKinematics) -> None:

@@ -47,7 +47,7 @@ def test_peak_force_is_kept_until_reset(scene: tuple[Sim, HSR, Referee]) -> None
     sim.advance(3.0)
     hsr.command_base_velocity(-0.2, 0.0, 0.0)
     sim.advance(2.0)
-    assert hsr.environment_contact_force_N() == 0.0  # backed off
+    assert referee.robot_environment_force_N() == 0.0  # backed off
     peak = referee.max_robot_table_force_N
     assert peak > 10.0
     assert referee.max_robot_environment_force_N >= peak

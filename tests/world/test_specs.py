@@ -100,6 +100,28 @@ def test_nested_unknown_key_lists_the_nested_keys(tmp_path: Path) -> None:
     assert info.value.choices == ("size_m",)
 
 
+@pytest.mark.parametrize(
+    ("softness", "key"),
+    [
+        ("{stiffness_N_per_m: 0.0}", "stiffness_N_per_m"),
+        ("{stiffness_N_per_m: 500.0, damping_ratio: 0.0}", "damping_ratio"),
+        ("{stiffness_N_per_m: 500.0, solref: [0.02, 1]}", "solref"),
+    ],
+)
+def test_a_bad_softness_names_its_key_and_line(
+    tmp_path: Path, softness: str, key: str
+) -> None:
+    path = _write(
+        tmp_path,
+        "thing.yaml",
+        HEADER + f"  box: {{size_m: [0.1, 0.1, 0.1]}}\nsoftness: {softness}\n",
+    )
+    with pytest.raises(ConfigError) as info:
+        load_object_spec(path)
+    assert info.value.line == 6
+    assert key in str(info.value)
+
+
 def test_two_base_shapes_are_rejected(tmp_path: Path) -> None:
     path = _write(
         tmp_path,

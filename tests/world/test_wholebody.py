@@ -149,7 +149,47 @@ def test_path_through_the_table_is_a_collision(at_pregrasp) -> None:
         FollowMotionGoal(motion=LinearMotion(), goal_world=goal, duration_s=4.0),
     )
     assert result.outcome is MotionOutcome.COLLISION, result.message
-    assert "contact force" in result.message
+    # Stopped by what the robot senses (here the hand on the table top, felt by
+    # the wrist sensor), not by the simulator's contact forces.
+    assert result.message.startswith("safety stop: wrist force changed by")
+
+
+def test_a_guarded_move_ends_where_the_hand_touches_down(at_pregrasp) -> None:
+    # The same move into the table, guarded: it succeeds where the wrist first
+    # feels the table, before the safety stop's limit, and the hand stays there.
+    sim, hsr, server = at_pregrasp
+    goal = np.array([0.55, 0.078, 0.70])
+    guard = 0.5 * server.params.safety.moving.wrist_force_N
+    before = hsr.wrist_wrench().force_N.copy()
+    result = _run(
+        sim,
+        server,
+        FollowMotionGoal(
+            motion=LinearMotion(),
+            goal_world=goal,
+            duration_s=4.0,
+            stop_at_contact_N=guard,
+        ),
+    )
+    assert result.outcome is MotionOutcome.SUCCEEDED, result.message
+    assert result.message.startswith("contact: wrist force changed by")
+    touched = float(result.message.split()[-2])
+    assert guard < touched < server.params.safety.moving.wrist_force_N
+    stopped_at = _grasp_point(server)
+    assert stopped_at[2] > goal[2] + 0.05  # well short of the goal in the table
+    sim.advance(0.5)
+    felt = float(np.linalg.norm(hsr.wrist_wrench().force_N - before))
+    assert felt < server.params.safety.moving.wrist_force_N  # holding, not pushing
+
+
+def test_a_guard_must_be_positive() -> None:
+    with pytest.raises(ValueError, match="stop_at_contact_N"):
+        FollowMotionGoal(
+            motion=LinearMotion(),
+            goal_world=np.zeros(3),
+            duration_s=1.0,
+            stop_at_contact_N=0.0,
+        )
 
 
 @pytest.mark.parametrize(

@@ -24,7 +24,8 @@ import pytest
 import world.wholebody.server as server_module
 from world import HSR, HSRKinematics, Sim
 from world.errors import WorldError
-from world.robot.readings import BasePose
+from world.robot.names import ARM_JOINTS
+from world.robot.readings import BasePose, Wrench
 from world.robot.travel import BaseTravel
 from world.wholebody.base_pose import BasePoseExecutor
 from world.wholebody.configuration import ArmConfigurationExecutor
@@ -83,13 +84,21 @@ class FakeSim:
 
 
 class FakeHSR:
-    """The few readings and commands the server's lifecycle uses."""
+    """The few readings and commands the server's lifecycle and safety stop use.
+
+    ``bumper_N``, ``wrist_N`` and ``efforts`` are what its sensors read; ``arm``
+    and ``pose`` its state; ``commands`` records the arm and base commands.
+    """
 
     def __init__(self) -> None:
         self.time_s = 0.0
         self.pose = BasePose(x_m=0.0, y_m=0.0, yaw_rad=0.0)
-        self.force_N = 0.0
+        self.arm = np.zeros(len(ARM_JOINTS))
+        self.bumper_N = 0.0
+        self.wrist_N = np.zeros(3)
+        self.efforts = dict.fromkeys(ARM_JOINTS, 0.0)
         self.holds = 0
+        self.commands: list[tuple[str, object]] = []
 
     def joint_limits(self, joint: str) -> tuple[float, float]:
         return (-1.0, 1.0)
@@ -100,11 +109,29 @@ class FakeHSR:
     def base_pose(self) -> BasePose:
         return self.pose
 
-    def environment_contact_force_N(self) -> float:
-        return self.force_N
+    def joint_positions(self, names: typing.Sequence[str]) -> np.ndarray:
+        return self.arm.copy()
+
+    def wrist_wrench(self) -> Wrench:
+        return Wrench(time_s=self.time_s, force_N=self.wrist_N, torque_Nm=np.zeros(3))
+
+    def joint_efforts(self, names: typing.Sequence[str]) -> dict[str, float]:
+        return {j: self.efforts[j] for j in names}
+
+    def bumper_force_N(self) -> float:
+        return self.bumper_N
 
     def base_velocity_command(self) -> np.ndarray:
         return np.zeros(3)
+
+    def command_joint_positions(self, positions: dict[str, float]) -> None:
+        self.commands.append(("arm", positions))
+
+    def command_base_velocity(self, vx: float, vy: float, wz: float) -> None:
+        self.commands.append(("base", (vx, vy, wz)))
+
+    def stop_base(self) -> None:
+        self.commands.append(("base", (0.0, 0.0, 0.0)))
 
     def hold(self) -> None:
         self.holds += 1
@@ -277,13 +304,94 @@ def test_safety_stop_comes_before_the_step(fake) -> None:
     goal = ScriptedGoal()
     server.send_goal(goal)
     _tick(hsr, server, 2)
-    hsr.force_N = server.params.collision_force_N + 1.0
+    hsr.bumper_N = server.params.safety.moving.bumper_force_N + 1.0
     _tick(hsr, server)
     assert server.result is not None
     assert server.result.outcome is MotionOutcome.COLLISION
-    assert "contact force" in server.result.message
+    assert "base bumper" in server.result.message
     assert server.result.error_m == pytest.approx(2 * server.period_s)
     assert len(goal.calls) == 3  # start and two steps: not the third
+
+
+@pytest.mark.parametrize(
+    ("sense", "says"),
+    [
+        ("wrist", "wrist force changed"),
+        ("arm_lift_joint", "arm lift effort"),
+        ("arm_flex_joint", "shoulder effort"),
+    ],
+)
+def test_each_sense_trips_the_stop_above_its_limit(fake, sense: str, says: str) -> None:
+    _sim, hsr, server = fake
+    limits = server.params.safety.moving
+    limit = {
+        "wrist": limits.wrist_force_N,
+        "arm_lift_joint": limits.lift_effort_N,
+        "arm_flex_joint": limits.flex_effort_Nm,
+    }[sense]
+    hsr.wrist_N = np.array([0.0, 0.0, -10.3])  # the hand's weight at the goal's start
+    server.send_goal(ScriptedGoal())
+
+    def sense_now(value: float) -> None:
+        if sense == "wrist":
+            hsr.wrist_N = np.array([0.0, value, -10.3])
+        else:
+            hsr.efforts[sense] = -value  # either direction
+
+    sense_now(0.9 * limit)
+    _tick(hsr, server, 2)
+    assert server.state is GoalState.ACTIVE  # below its limit
+    sense_now(1.1 * limit)
+    _tick(hsr, server)
+    assert server.result is not None
+    assert server.result.outcome is MotionOutcome.COLLISION
+    assert says in server.result.message
+
+
+def test_configuration_goals_have_their_own_limits(fake) -> None:
+    _sim, hsr, server = fake
+    safety = server.params.safety
+    assert safety.configuration.lift_effort_N > safety.moving.lift_effort_N
+    # A configuration swing's effort that would stop a hand motion does not.
+    hsr.efforts["arm_lift_joint"] = 0.5 * (
+        safety.moving.lift_effort_N + safety.configuration.lift_effort_N
+    )
+    server.send_goal(ArmConfigurationGoal(positions=PREGRASP))
+    _tick(hsr, server, 3)
+    assert server.result is None or server.result.outcome is not MotionOutcome.COLLISION
+    server.send_goal(ScriptedGoal())
+    _tick(hsr, server)
+    assert server.result is not None
+    assert server.result.outcome is MotionOutcome.COLLISION
+
+
+def test_after_a_stop_the_robot_eases_back_to_before_the_contact(fake) -> None:
+    _sim, hsr, server = fake
+    safety = server.params.safety
+    back_periods = round(safety.ease_back_s / server.period_s)
+    server.send_goal(ScriptedGoal())
+    for k in range(back_periods + 5):  # the arm and the base move on
+        hsr.arm = np.full(len(ARM_JOINTS), 0.01 * k)
+        hsr.pose = BasePose(x_m=0.001 * k, y_m=0.0, yaw_rad=0.0)
+        _tick(hsr, server)
+    hsr.bumper_N = 100.0
+    hsr.commands.clear()
+    _tick(hsr, server)
+    assert server.result is not None
+    assert server.result.outcome is MotionOutcome.COLLISION
+    kind, arm = hsr.commands[0]
+    assert kind == "arm"
+    # Back to the pose ease_back_s before the stop: not the pose of impact.
+    expected = hsr.arm - 0.01 * back_periods
+    np.testing.assert_allclose(list(arm.values()), expected, atol=0.0105)
+    assert max(arm.values()) < hsr.arm[0] - 0.01
+    _tick(hsr, server)
+    kind, (vx, _vy, _wz) = hsr.commands[-1]
+    assert kind == "base" and vx < 0.0  # backing off, slowly
+    assert abs(vx) <= safety.ease_speed_mps + 1e-12
+    holds = hsr.holds
+    _tick(hsr, server, round(safety.ease_max_s / server.period_s) + 1)
+    assert hsr.holds == holds + 1  # then it holds, at the latest after ease_max_s
 
 
 def test_base_travel_is_summed_each_period(fake) -> None:

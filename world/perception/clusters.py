@@ -45,8 +45,11 @@ class ClusterSettings:
             grid pixel at 1 m).
         merge_distance_m: components whose points come this close are one object
             [m]: the depth cut separates thin parts seen against their own body
-            (a mug's handle, 2 cm away in the grid); objects standing closer than
-            this are taken as one.
+            (a mug's handle, 2 cm away in the grid), and the sensor's holes at a
+            rim open gaps of up to ~3 cm between a cup's body and its inner wall
+            (3.5 cm joins every rim in ``python -m benchmarks perception``; 2.5 cm
+            did before the depth model); objects standing closer than this are
+            taken as one.
         fragment_fraction: a component with fewer points than this share of a
             larger one ...
         fragment_distance_m: ... and within this distance of it [m] is a part of
@@ -61,7 +64,7 @@ class ClusterSettings:
     max_height_m: float = 0.45
     support_margin_m: float = 0.03
     depth_jump_m: float = 0.03
-    merge_distance_m: float = 0.025
+    merge_distance_m: float = 0.035
     fragment_fraction: float = 0.1
     fragment_distance_m: float = 0.06
     min_points: int = 25

@@ -1,11 +1,17 @@
 """The robot-side interface of the simulated HSR: what its drivers give a program.
 
 ``names`` (joints, frames, sensors of hsrb.xml), ``spec`` (the robot file), ``hsr``
-(:class:`HSR`: sensing and commands), ``drivers`` (servo set points at the driver
-rate), ``readings`` (frozen sensor values), ``kinematics`` (the Pinocchio model),
-``travel`` (:class:`BaseTravel`: distance the base drove, from odometry).
+(:class:`HSR`: sensing and commands), ``depth_model`` (what the head camera's
+depth sensor reports for the rendered depth), ``drivers`` (servo set points at the
+driver rate), ``readings`` (frozen sensor values), ``kinematics`` (the Pinocchio
+model), ``travel`` (:class:`BaseTravel`: distance the base drove, from odometry).
 """
 
+from world.robot.depth_model import (
+    DepthModelParams,
+    apply_depth_model,
+    axial_sigma_m,
+)
 from world.robot.drivers import (
     COMMANDABLE_JOINTS,
     BaseDriver,
@@ -90,6 +96,7 @@ __all__ = (
     "BasePose",
     "BaseTravel",
     "CameraSpec",
+    "DepthModelParams",
     "FingerContactForces",
     "FollowingErrorLimit",
     "GripperDriver",
@@ -102,6 +109,8 @@ __all__ = (
     "RobotSpec",
     "ServoSpec",
     "Wrench",
+    "apply_depth_model",
     "available_robots",
+    "axial_sigma_m",
     "load_robot_spec",
 )

@@ -1,14 +1,17 @@
 """``HSR``: the robot-side interface, what a real HSR's drivers give a program.
 
 Sensing: joint states by name, base odometry, gripper opening, the wrist
-force-torque sensor, head RGB-D frames with intrinsics and camera pose, and contact
-forces (robot links against the environment, for a safety stop; each finger against
-anything that is not the robot). Commands: base velocity in the base frame, arm and
+force-torque sensor, head RGB-D frames with intrinsics and camera pose (the depth
+through the robot file's depth model, :mod:`world.robot.depth_model`), the joints'
+servo efforts and the base bumper (what the safety stop reads,
+:mod:`world.wholebody.safety`), and each finger's contact force against anything
+that is not the robot. Commands: base velocity in the base frame, arm and
 head joint velocities or positions, head pan/tilt, gripper width or grip force.
 
 Nothing here reveals ground truth about objects: that is :class:`world.referee.Referee`.
 Constructing an ``HSR`` registers its drivers with the Sim (at the robot file's
-``driver_period_s``) and a reset hook that clears all commands.
+``driver_period_s``) and a reset hook that clears all commands and restarts the
+sensing stream (the depth noise's generator) from its seed.
 """
 
 from __future__ import annotations
@@ -20,6 +23,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
+from world.robot.depth_model import apply_depth_model
 from world.robot.drivers import (
     COMMANDABLE_JOINTS,
     BaseDriver,
@@ -57,6 +61,8 @@ __all__ = ("HSR",)
 
 #: Joints whose state :meth:`HSR.joint_state` reports (base joints via base_pose).
 STATE_JOINTS: tuple[str, ...] = (*ARM_JOINTS, *HEAD_JOINTS, GRIPPER_JOINT)
+#: Seed of the sensing stream until :meth:`HSR.seed_sensing` gives another.
+DEFAULT_SENSING_SEED = 0
 
 
 class HSR:
@@ -74,11 +80,9 @@ class HSR:
         self._qvel = {j: ix.qvel_adr(j) for j in (*BASE_JOINTS, *STATE_JOINTS)}
         self._ft_force = ix.sensor_slice(FT_FORCE_SENSOR)
         self._ft_torque = ix.sensor_slice(FT_TORQUE_SENSOR)
+        self._actuators = {j: ix.actuator_id(j) for j in (*ARM_JOINTS, *HEAD_JOINTS)}
         names = sim.scene.sensors
-        self._env_sensors = [
-            ix.sensor_slice(n)
-            for n in (names.robot_table, names.robot_floor, *names.robot_obstacles)
-        ]
+        self._bumper = ix.sensor_slice(names.bumper)
         self._left = ix.sensor_slice(names.left_finger_all)
         self._right = ix.sensor_slice(names.right_finger_all)
         self._between = ix.sensor_slice(names.finger_finger)
@@ -100,6 +104,11 @@ class HSR:
         )
         sim.add_controller(self._drivers)
         sim.add_reset_hook(self._drivers.reset)
+        # The sensor noise's own stream; every reset restarts it from its seed, so
+        # a reset and the same commands give the same frames.
+        self._sensing_seed: np.random.SeedSequence | int = DEFAULT_SENSING_SEED
+        self._sensing_rng = np.random.default_rng(self._sensing_seed)
+        sim.add_reset_hook(lambda: self.seed_sensing(self._sensing_seed))
 
     # ---------------------------------------------------------------- specs
     @property
@@ -187,15 +196,6 @@ class HSR:
             torque_Nm=s[self._ft_torque].copy(),
         )
 
-    def environment_contact_force_N(self) -> float:
-        """Largest net contact force between robot links and the environment [N].
-
-        The environment is the table, the floor and any obstacle (not the object);
-        each is one contact sensor, and this is the largest of their magnitudes.
-        """
-        s = self._sim.data.sensordata
-        return max(float(np.linalg.norm(s[sl][1:4])) for sl in self._env_sensors)
-
     def finger_contact_forces(self) -> FingerContactForces:
         """Contact force on each finger from anything that is not the robot."""
         s = self._sim.data.sensordata
@@ -212,6 +212,28 @@ class HSR:
             right_count=int(right[0] - between[0]),
         )
 
+    def joint_efforts(self, names: Sequence[str] = ARM_JOINTS) -> dict[str, float]:
+        """What each joint's servo pushes with now [N for the lift, N m otherwise].
+
+        The HSR's joints report their effort; with the robot's own gravity model
+        subtracted (the simulated servos carry it in their gravity compensation),
+        what is left is the load the servo works against: a held object, the arm's
+        inertia when it accelerates, and anything it presses on.
+
+        Args:
+            names: arm or head joints.
+
+        Returns:
+            Joint name -> servo effort.
+        """
+        force = self._sim.data.actuator_force
+        return {j: float(force[self._actuators[j]]) for j in names}
+
+    def bumper_force_N(self) -> float:
+        """Force on the base's bumper ring [N] (0 when nothing touches it)."""
+        s = self._sim.data.sensordata[self._bumper]
+        return math.sqrt(float(s[1] * s[1] + s[2] * s[2] + s[3] * s[3]))
+
     @property
     def camera_intrinsics(self) -> NDArray[np.float64]:
         """Head camera K (3, 3) [px]."""
@@ -225,14 +247,37 @@ class HSR:
         T[:3, 3] = d.xpos[self._camera_body]
         return T
 
+    def seed_sensing(self, seed: np.random.SeedSequence | int) -> None:
+        """Restart the sensing stream (the depth noise) from ``seed``.
+
+        Until called, the stream starts from :data:`DEFAULT_SENSING_SEED`; each
+        :meth:`world.Sim.reset` restarts it from the last seed given. A trial
+        passes a stream spawned from its seed (``executive.trial.seeds``).
+
+        Args:
+            seed: an int >= 0 or a spawned :class:`numpy.random.SeedSequence`.
+        """
+        self._sensing_seed = seed
+        self._sensing_rng = np.random.default_rng(seed)
+
     def rgbd(self) -> RGBDFrame:
-        """Capture one head RGB-D frame (renders the current state)."""
+        """Capture one head RGB-D frame (renders the current state).
+
+        The depth is what the robot file's sensor reports: the range limits and,
+        when ``camera.depth_model`` is enabled, its noise, disparity steps and
+        holes, drawn from the sensing stream (:meth:`seed_sensing`).
+        """
         cam = self._robot.camera
-        rgb, depth = self._sim.renderers.render_rgbd(
+        rgb, rendered = self._sim.renderers.render_rgbd(
             self._sim.data, CAMERA_NAME, width=cam.width_px, height=cam.height_px
         )
-        near, far = cam.depth_range_m
-        depth[(depth < near) | (depth > far)] = 0.0
+        depth = apply_depth_model(
+            rendered,
+            self._K,
+            cam.depth_model,
+            self._sensing_rng,
+            depth_range_m=cam.depth_range_m,
+        )
         return RGBDFrame(
             time_s=self._sim.time_s,
             rgb=rgb,

@@ -12,6 +12,7 @@ from pathlib import Path
 __all__ = (
     "ARM_JOINTS",
     "BASE_JOINTS",
+    "BUMPER_GEOM",
     "CAMERA_BODY",
     "CAMERA_NAME",
     "DISTAL_PAD_OFFSET_RAD",
@@ -67,6 +68,8 @@ SERVO_JOINTS: tuple[str, ...] = (*BASE_JOINTS, *ARM_JOINTS, *HEAD_JOINTS)
 
 #: Root body of the robot: its subtree is the whole robot.
 ROBOT_ROOT = "base_link"
+#: The base's disc, where the real HSR has its bumper ring (front and back).
+BUMPER_GEOM = "base_disc"
 #: Roots of the two finger subtrees (proximal + distal phalanx).
 LEFT_FINGER_ROOT = "hand_l_proximal_link"
 RIGHT_FINGER_ROOT = "hand_r_proximal_link"

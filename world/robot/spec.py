@@ -20,6 +20,7 @@ from pydantic import Field
 
 from common import SPEC_CONFIG, configs_dir, line_of, load_yaml, parse_spec
 from world.errors import UnknownNameError, WorldConfigError
+from world.robot.depth_model import DepthModelParams
 from world.robot.names import ARM_JOINTS, GRIPPER_JOINT, HEAD_JOINTS, SERVO_JOINTS
 from world.wholebody.params import WholeBodyParams
 
@@ -129,14 +130,26 @@ class CameraSpec:
     Attributes:
         width_px, height_px: image size [px].
         focal_px: focal length, fx = fy [px] (MuJoCo renders square pixels).
-        depth_range_m: valid depth [m]; pixels outside read 0 (no return).
+        depth_range_m: valid depth (near, far) [m]; pixels outside read 0 (no
+            return).
+        depth_model: the depth sensor's noise, quantisation and holes
+            (:mod:`world.robot.depth_model`); ``enabled: false`` for the
+            rendered depth.
     """
 
     __pydantic_config__ = SPEC_CONFIG
-    width_px: int
-    height_px: int
-    focal_px: float
-    depth_range_m: tuple[float, float]
+    width_px: Annotated[int, Field(gt=0)]
+    height_px: Annotated[int, Field(gt=0)]
+    focal_px: Annotated[float, Field(gt=0.0)]
+    depth_range_m: tuple[
+        Annotated[float, Field(ge=0.0)], Annotated[float, Field(gt=0.0)]
+    ]
+    depth_model: DepthModelParams = field(default_factory=DepthModelParams)
+
+    def __post_init__(self) -> None:
+        near, far = self.depth_range_m
+        if not near < far:
+            raise ValueError(f"depth_range_m needs near < far, got {near}, {far}")
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)

@@ -8,7 +8,9 @@ then reset the same model (:class:`world.sim.Sim`).
 
 Contact parameters of the object (which wins every contact it is in, by geom
 priority) are :data:`OBJECT_SOLIMP` and a solref time constant of
-``OBJECT_SOLREF_TIMESTEPS`` physics steps; docs/world.md says why.
+``OBJECT_SOLREF_TIMESTEPS`` physics steps; docs/world.md says why. A soft object
+(``softness`` in its file) gets a compliant contact instead:
+:func:`soft_contact_solref` and :data:`SOFT_OBJECT_SOLIMP`.
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from world.errors import WorldConfigError
 from world.robot.names import (
     ARM_JOINTS,
     BASE_JOINTS,
+    BUMPER_GEOM,
     CAMERA_NAME,
     GRIPPER_JOINT,
     HEAD_JOINTS,
@@ -33,7 +36,7 @@ from world.robot.names import (
     ROBOT_ROOT,
 )
 from world.robot.spec import RobotSpec
-from world.scene.objects import ObjectSpec
+from world.scene.objects import ObjectSpec, SoftnessSpec
 from world.scene.shapes import (
     Primitive,
     expand_shape,
@@ -45,12 +48,15 @@ from world.scene.spec import SceneSpec
 __all__ = (
     "OBJECT_SOLIMP",
     "OBJECT_SOLREF_TIMESTEPS",
+    "SOFT_IMPEDANCE",
+    "SOFT_OBJECT_SOLIMP",
     "Scene",
     "SensorNames",
     "build_scene",
     "compile_scene",
     "compose_spec",
     "scene_mjcf",
+    "soft_contact_solref",
 )
 
 #: Object contact impedance (d0, dwidth, width, midpoint, power): stiff from the first
@@ -59,6 +65,20 @@ OBJECT_SOLIMP: tuple[float, float, float, float, float] = (0.9, 0.95, 0.001, 0.5
 #: Object contact solref time constant in physics steps: 2 is MuJoCo's stiffest stable
 #: setting (a shorter one is clamped to 2 * timestep).
 OBJECT_SOLREF_TIMESTEPS = 2.0
+#: Impedance d of a soft object's contacts, the same at every depth: the solver
+#: meets a share d of a load at once and the spring takes the rest as it sinks in,
+#: so the static stiffness is set by the spring alone (:func:`soft_contact_solref`).
+#: 0.95 is the rigid objects' impedance beyond 1 mm, which held every object.
+SOFT_IMPEDANCE = 0.95
+#: Soft object contact impedance (d0, dwidth, width, midpoint, power): constant, so
+#: the force grows linearly with the depth (the width does not matter then).
+SOFT_OBJECT_SOLIMP: tuple[float, float, float, float, float] = (
+    SOFT_IMPEDANCE,
+    SOFT_IMPEDANCE,
+    0.001,
+    0.5,
+    2.0,
+)
 #: Contact bits (docs/world.md): static environment and objects collide with all.
 _ENV_CONTYPE = 1
 _ENV_CONAFFINITY = 1
@@ -101,6 +121,8 @@ class SensorNames:
         object_table: the object against the table.
         object_left_finger, object_right_finger: the object against each finger.
         object_robot: the object against any robot link.
+        bumper: the base's bumper ring (``base_disc``) against anything: what
+            the HSR's base bumpers sense.
     """
 
     robot_table: str = "robot_table_contact"
@@ -113,6 +135,7 @@ class SensorNames:
     object_left_finger: str = "object_hand_l_contact"
     object_right_finger: str = "object_hand_r_contact"
     object_robot: str = "object_robot_contact"
+    bumper: str = "base_bumper_contact"
 
 
 @dataclass(frozen=True, slots=True, kw_only=True, eq=False)
@@ -466,7 +489,13 @@ def _add_object(spec: mujoco.MjSpec, scene: SceneSpec, obj: ObjectSpec) -> None:
         name=obj.name, pos=[*scene.table.center_xy_m, height]
     )
     body.add_freejoint(name=f"{obj.name}_joint")
-    timeconst = OBJECT_SOLREF_TIMESTEPS * scene.physics.timestep_s
+    timestep = scene.physics.timestep_s
+    if obj.softness is None:
+        solref = (OBJECT_SOLREF_TIMESTEPS * timestep, 1.0)
+        solimp = OBJECT_SOLIMP
+    else:
+        solref = soft_contact_solref(obj.softness, obj.mass_kg, timestep)
+        solimp = SOFT_OBJECT_SOLIMP
     for i, (part, volume) in enumerate(zip(parts, volumes, strict=True)):
         _add_part(body, f"{obj.name}_geom_{i}", part, obj.mass_kg * volume / total)
         geom = spec.geom(f"{obj.name}_geom_{i}")
@@ -474,10 +503,60 @@ def _add_object(spec: mujoco.MjSpec, scene: SceneSpec, obj: ObjectSpec) -> None:
         geom.friction = list(obj.friction)
         geom.condim = obj.condim
         geom.priority = _OBJECT_PRIORITY
-        geom.solref = [timeconst, 1.0]
-        geom.solimp = list(OBJECT_SOLIMP)
+        geom.solref = list(solref)
+        geom.solimp = list(solimp)
         geom.contype = _ENV_CONTYPE
         geom.conaffinity = _ENV_CONAFFINITY
+
+
+def soft_contact_solref(
+    softness: SoftnessSpec, mass_kg: float, timestep_s: float
+) -> tuple[float, float]:
+    r"""MuJoCo's direct solref ``(-k, -b)`` that gives a contact point a stiffness.
+
+    With a constant impedance d (:data:`SOFT_IMPEDANCE`) and a solref of
+    ``(-k, -b)``, MuJoCo's soft contact at rest carries a normal force
+    ``f = k r / ((1 - d) A)`` at a depth r (MuJoCo docs, "Solver parameters":
+    reference acceleration ``-(b v + k r) / d``, regulariser ``R = (1 - d) / d A``,
+    and ``f = -a_ref / R`` at rest), where A is the contact's inverse mass: 1 / mass
+    for the object on a static geom. So
+
+    .. math:: k = K (1 - d) / m, \qquad b = 2 \zeta \sqrt{k},
+
+    and the depth moves as a mass-spring with natural frequency sqrt(k) and
+    damping ratio zeta. Against a moving body (a finger) A grows by that body's
+    inverse mass and the contact is a little softer (docs/world.md).
+
+    Args:
+        softness: stiffness K [N/m] and damping ratio zeta [-].
+        mass_kg: the object's mass m [kg].
+        timestep_s: the physics timestep [s].
+
+    Returns:
+        ``(-k, -b)`` for ``geom.solref``: k [1/s^2], b [1/s].
+
+    Raises:
+        WorldConfigError: the contact would be faster than MuJoCo integrates
+            stably: its time constant ``2 / b`` below ``OBJECT_SOLREF_TIMESTEPS``
+            timesteps (MuJoCo's own limit for solref time constants).
+    """
+    k = softness.stiffness_N_per_m * (1.0 - SOFT_IMPEDANCE) / mass_kg
+    b = 2.0 * softness.damping_ratio * math.sqrt(k)
+    min_timeconst_s = OBJECT_SOLREF_TIMESTEPS * timestep_s
+    if 2.0 / b < min_timeconst_s:
+        # b <= 2 / tc_min  <=>  K <= m / ((1 - d) (zeta tc_min)^2)
+        max_stiffness = mass_kg / (
+            (1.0 - SOFT_IMPEDANCE) * (softness.damping_ratio * min_timeconst_s) ** 2
+        )
+        raise WorldConfigError(
+            f"softness.stiffness_N_per_m {softness.stiffness_N_per_m:g} with "
+            f"damping_ratio {softness.damping_ratio:g} on a {mass_kg:g} kg object "
+            f"gives a contact time constant of {2.0 / b:.4f} s, below "
+            f"{min_timeconst_s:g} s ({OBJECT_SOLREF_TIMESTEPS:g} timesteps)",
+            fix=f"Use stiffness_N_per_m <= {math.floor(max_stiffness)}, a lower "
+            "damping_ratio, or leave softness out for a rigid object",
+        )
+    return (-k, -b)
 
 
 def _add_part(body: mujoco.MjsBody, name: str, part: Primitive, mass: float) -> None:
@@ -533,6 +612,7 @@ def _add_contact_sensors(
         (names.object_right_finger, body, object_body, xbody, RIGHT_FINGER_ROOT),
         (names.object_robot, body, object_body, xbody, ROBOT_ROOT),
     ]
+    pairs.append((names.bumper, mujoco.mjtObj.mjOBJ_GEOM, BUMPER_GEOM, None, ""))
     for sensor, obstacle in zip(names.robot_obstacles, scene.obstacles, strict=True):
         pairs.append((sensor, xbody, ROBOT_ROOT, body, f"obstacle_{obstacle.name}"))
     for name, objtype, objname, reftype, refname in pairs:

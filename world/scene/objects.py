@@ -8,6 +8,8 @@ the bottom.
 
 Write exactly one of ``box``, ``cylinder``, ``sphere``, ``tube``, ``cup``, ``mug``,
 ``bowl`` under ``shape``; ``extra_parts`` adds primitives to it (the e-stop's button).
+An optional ``softness`` makes the surface compliant (the sponge, the stress ball):
+the body stays rigid, its contacts give like a spring (docs/world.md, soft objects).
 """
 
 from __future__ import annotations
@@ -30,6 +32,7 @@ __all__ = (
     "ObjectSpec",
     "PartSpec",
     "ShapeSpec",
+    "SoftnessSpec",
     "SphereShape",
     "TubeShape",
     "available_objects",
@@ -199,6 +202,28 @@ _SHAPE_KINDS = ("box", "cylinder", "sphere", "tube", "cup", "mug", "bowl")
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
+class SoftnessSpec:
+    """A compliant surface: each contact of the object acts as a spring-damper.
+
+    MuJoCo makes one contact point where a sphere touches a face, and four (the
+    corners of the overlap, plus shallow ones deeper in) where a flat face presses
+    on a flat face, which share the force; the stiffness is that of one point. It is
+    exact against static geoms (the table); against a finger the finger's own
+    inverse mass adds a little give (2-10 %, docs/world.md).
+
+    Attributes:
+        stiffness_N_per_m: normal force per metre of penetration at one contact
+            point [N/m]: 10 N on a single point with 2000 N/m sinks it 5 mm.
+        damping_ratio: damping of the penetration's motion relative to critical
+            [-]; 1 settles without rebound.
+    """
+
+    __pydantic_config__ = SPEC_CONFIG
+    stiffness_N_per_m: Annotated[float, Field(ge=10.0, le=1.0e5)]
+    damping_ratio: Annotated[float, Field(ge=0.2, le=5.0)] = 1.0
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
 class ObjectPlacementSpec:
     """How the object is placed on a table at reset.
 
@@ -229,6 +254,8 @@ class ObjectSpec:
         condim: contact dimensionality (4: sliding + torsion; 6: also rolling).
         shape: the geometry.
         placement: the yaw range used when it is placed.
+        softness: a compliant surface (``None``: as stiff as MuJoCo allows, like
+            every rigid object).
     """
 
     __pydantic_config__ = SPEC_CONFIG
@@ -244,6 +271,7 @@ class ObjectSpec:
     condim: Literal[3, 4, 6] = 4
     shape: ShapeSpec
     placement: ObjectPlacementSpec = ObjectPlacementSpec()
+    softness: SoftnessSpec | None = None
 
     def __post_init__(self) -> None:
         if self.mass_kg <= 0.0:

@@ -8,6 +8,7 @@ Like a ROS action: a client sends one of the goal values below, reads
 from __future__ import annotations
 
 import enum
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
@@ -81,6 +82,10 @@ class FollowMotionGoal:
         tracking_limit_m: abort when executed and planned positions differ by more.
         use_base: allow the base to join when the arm nears singularity (eq. 3-5);
             ``False`` keeps the base still (arm only).
+        stop_at_contact_N: a guarded move: the goal succeeds where the wrist
+            force has changed by more than this since the start [N] (what is held
+            now stands on something), before the goal is reached; ``None`` runs to
+            the goal. Keep it below the safety stop's wrist limit.
     """
 
     motion: MotionSource
@@ -91,9 +96,17 @@ class FollowMotionGoal:
     timeout_s: float | None = None
     tracking_limit_m: float = 0.08
     use_base: bool = True
+    stop_at_contact_N: float | None = None
 
     def __post_init__(self) -> None:
         """Validate shapes and ranges."""
+        if self.stop_at_contact_N is not None and not (
+            math.isfinite(self.stop_at_contact_N) and self.stop_at_contact_N > 0.0
+        ):
+            raise ValueError(
+                f"stop_at_contact_N must be a positive number, got "
+                f"{self.stop_at_contact_N}"
+            )
         goal = np.asarray(self.goal_world, dtype=np.float64).reshape(-1)
         if goal.shape != (3,) or not np.all(np.isfinite(goal)):
             raise ValueError(f"goal_world must be 3 finite numbers, got {goal}")

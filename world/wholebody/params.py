@@ -8,6 +8,7 @@ from typing import Annotated
 from pydantic import Field
 
 from common import SPEC_CONFIG
+from world.wholebody.safety import SafetyParams
 
 __all__ = ("WholeBodyParams",)
 
@@ -49,8 +50,9 @@ class WholeBodyParams:
         damping_epsilon: singular value where damping starts.
         max_hand_speed_mps: cap on the commanded grasp-point speed [m/s].
         max_rotation_speed_radps: cap on the commanded hand rotation speed [rad/s].
-        collision_force_N: a robot-environment contact force above this is a
-            collision: the safety stop.
+        safety: the safety stop from the robot's own sensing (wrist force,
+            joint efforts, bumper) and the easing off after it
+            (:mod:`world.wholebody.safety`).
         settle_time_s: time allowed after a motion's nominal end to converge [s].
         stall_window_s: progress is judged over this window after the motion's end.
         stall_progress_m: less progress than this over the window is a stall.
@@ -80,7 +82,7 @@ class WholeBodyParams:
     damping_epsilon: PositiveFloat = 0.04
     max_hand_speed_mps: PositiveFloat = 0.15
     max_rotation_speed_radps: PositiveFloat = 0.8
-    collision_force_N: PositiveFloat = 40.0
+    safety: SafetyParams = field(default_factory=SafetyParams)
     settle_time_s: PositiveFloat = 3.0
     stall_window_s: PositiveFloat = 1.0
     stall_progress_m: PositiveFloat = 0.002

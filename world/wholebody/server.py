@@ -46,6 +46,7 @@ from world.wholebody.goals import (
 )
 from world.wholebody.params import WholeBodyParams
 from world.wholebody.reach import ReachCheck
+from world.wholebody.safety import EaseOff, PoseHistory, SafetyMonitor
 
 if TYPE_CHECKING:
     # Type-only: importing these at run time would close an import cycle
@@ -105,6 +106,12 @@ class WholeBodyServer:
         self._result: MotionResult | None = None
         self._feedback: list[MotionFeedback] = []
         self._travel = BaseTravel()
+        safety = self._context.params.safety
+        self._history = PoseHistory(
+            hsr, round(safety.ease_back_s / self._context.params.period_s)
+        )
+        self._monitor: SafetyMonitor | None = None
+        self._easing: EaseOff | None = None
         sim.add_controller(self)
         sim.add_reset_hook(self._on_reset)
 
@@ -196,7 +203,17 @@ class WholeBodyServer:
         self._result = None
         self._feedback = feedback
         self._state = GoalState.ACTIVE
+        self._easing = None
         self._travel.reset(self._hsr.base_pose())
+        safety = self._context.params.safety
+        limits = (
+            safety.configuration
+            if isinstance(goal, ArmConfigurationGoal)
+            else safety.moving
+        )
+        self._monitor = SafetyMonitor(self._hsr, limits)
+        self._history.clear()
+        self._history.record()
         finish = executor.start(self._hsr.time_s)
         if finish is not None:
             self._finish(finish)
@@ -219,27 +236,43 @@ class WholeBodyServer:
         Args:
             time_s: sim time [s].
         """
+        if self._easing is not None and self._easing.step(time_s):
+            self._easing = None
         if self._state is not GoalState.ACTIVE or self._executor is None:
             return
         self._travel.update(self._hsr.base_pose())
-        force = self._hsr.environment_contact_force_N()
-        limit = self._context.params.collision_force_N
-        if force > limit:
+        assert self._monitor is not None  # set with the executor
+        goal = self._goal
+        guard = goal.stop_at_contact_N if isinstance(goal, FollowMotionGoal) else None
+        if guard is not None and (touch := self._monitor.wrist_change_N()) > guard:
             self._finish(
                 Finish(
-                    outcome=MotionOutcome.COLLISION,
-                    message=f"safety stop: robot-environment contact force "
-                    f"{force:.1f} N > {limit:.1f} N",
+                    outcome=MotionOutcome.SUCCEEDED,
+                    message=f"contact: wrist force changed by {touch:.1f} N",
                     error_m=self._executor.error_m,
                 )
             )
             return
+        reason = self._monitor.check()
+        if reason is not None:
+            self._finish(
+                Finish(
+                    outcome=MotionOutcome.COLLISION,
+                    message=f"safety stop: {reason}",
+                    error_m=self._executor.error_m,
+                )
+            )
+            return
+        self._history.record()
         finish = self._executor.step(time_s)
         if finish is not None:
             self._finish(finish)
 
     # ------------------------------------------------------------- helpers
     def _on_reset(self) -> None:
+        self._easing = None
+        self._monitor = None
+        self._history.clear()
         self._state = GoalState.IDLE
         self._goal = None
         self._executor = None
@@ -248,8 +281,17 @@ class WholeBodyServer:
         self._travel = BaseTravel()
 
     def _finish(self, finish: Finish) -> None:
-        """End the goal: hold the robot and record the result."""
+        """End the goal: hold the robot (ease off after a safety stop), record it."""
         self._hsr.hold()
+        back_to = self._history.oldest()
+        if finish.outcome is MotionOutcome.COLLISION and back_to is not None:
+            safety = self._context.params.safety
+            self._easing = EaseOff(
+                self._hsr,
+                back_to,
+                until_s=self._hsr.time_s + safety.ease_max_s,
+                speed_mps=safety.ease_speed_mps,
+            )
         self._state = GoalState.DONE
         self._executor = None
         self._result = MotionResult(

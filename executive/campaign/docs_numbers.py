@@ -1,0 +1,232 @@
+"""The campaign numbers in the docs, generated from the committed results.
+
+A Markdown file marks each generated block with a start line naming what to put
+there and the campaign directories (under ``docs/results/``) it comes from::
+
+    <!-- numbers: table table1_paper table1_lucy -->
+    ...generated, do not edit...
+    <!-- end numbers -->
+
+    <!-- numbers: paired table1_paper:table1_lucy table1_plus:table1_lucy -->
+    <!-- end numbers -->
+
+``table`` gives one row per campaign of the paper's Table 1 (its two surfaces,
+``dining_table`` and ``coffee_table``): successes per surface with Wilson 95%
+intervals, the total, the sum over the cells of ``|ours - reference|``, grasp
+agreement, the safety stops against the referee's strong collisions (agreed,
+false, missed), wall time per trial and the trials with whole-body motion.
+``paired`` gives, per pair ``A:B``, the exact McNemar test on the same seeds;
+``reasons`` per campaign and surface the referee's failure reasons and the robot's
+safety stops.
+
+``python -m executive.campaign.docs_numbers`` rewrites the blocks of
+docs/campaigns.md; ``--check`` exits 1 when they differ from the results (the test
+suite runs the check, so the docs cannot drift from ``trials.jsonl``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import sys
+from collections import Counter
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from common import REPO_ROOT
+from executive.campaign.agreement import (
+    collision_agreement,
+    finished,
+    grasp_agreement,
+    stopped,
+)
+from executive.campaign.compare import compare_campaigns
+from executive.campaign.provenance import read_manifest
+from executive.campaign.report import summarise, wilson_interval
+from executive.campaign.results import TrialResult, read_results, results_file
+from executive.campaign.spec import CampaignSpec, load_campaign
+
+__all__ = ("DOCS", "RESULTS", "check", "render", "rewrite")
+
+RESULTS = REPO_ROOT / "docs" / "results"
+DOCS = REPO_ROOT / "docs" / "campaigns.md"
+
+_BLOCK = re.compile(
+    r"(?P<start><!-- numbers: (?P<kind>\w+) (?P<what>[^>]*?) -->\n)"
+    r"(?P<body>.*?)"
+    r"(?P<end><!-- end numbers -->)",
+    re.DOTALL,
+)
+
+
+def _spec(root: Path, name: str) -> CampaignSpec | None:
+    """The campaign file a results directory ran (its manifest, else by name)."""
+    runs = read_manifest(root / name)
+    candidates = [REPO_ROOT / runs[-1].campaign_file] if runs else []
+    candidates.append(REPO_ROOT / "configs" / "campaigns" / f"{name}.yaml")
+    for path in candidates:
+        if path.is_file():
+            return load_campaign(path)
+    return None
+
+
+def _records(root: Path, name: str) -> list[TrialResult]:
+    path = results_file(root / name)
+    if path is None:
+        raise FileNotFoundError(f"{root / name} has no trials.jsonl(.gz)")
+    return read_results(path)
+
+
+def _interval(successes: int, trials: int) -> str:
+    ci = wilson_interval(successes, trials)
+    return f"{successes} / {trials} [{ci.low:.2f}, {ci.high:.2f}]"
+
+
+def _table(root: Path, names: Sequence[str]) -> str:
+    rows = [
+        "| campaign | dining table | coffee table | total | sum of \\|ours - paper\\| "
+        "over the cells | outcome agreed | safety stops: agreed / false / missed "
+        "| wall s per trial | whole-body trials |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    for name in names:
+        results = _records(root, name)
+        done = finished(results)
+        cells = summarise(results)
+        spec = _spec(root, name)
+        per_scene = []
+        for scene in ("dining_table", "coffee_table"):
+            s = sum(c.successes for (o, sc), c in cells.items() if sc == scene)
+            n = sum(c.trials for (o, sc), c in cells.items() if sc == scene)
+            per_scene.append(_interval(s, n))
+        total = sum(c.successes for c in cells.values())
+        distance = "-"
+        if spec is not None and spec.reference:
+            distance = str(
+                sum(
+                    abs(c.successes - spec.reference[o][sc])
+                    for (o, sc), c in cells.items()
+                    if sc in spec.reference.get(o, {})
+                )
+            )
+        grasp = grasp_agreement(results)
+        hits = collision_agreement(results)
+        timed = [r for r in done if r.wall_time_s > 0.0]
+        wall = f"{np.mean([r.wall_time_s for r in timed]):.2f}" if timed else "-"
+        whole_body = sum(1 for r in done if r.paths.min_m_cap < 1.0)
+        rows.append(
+            f"| `{name}` | {per_scene[0]} | {per_scene[1]} | **{total} / {len(done)}** "
+            f"| {distance} | {grasp.outcome_agree} / {grasp.trials} "
+            f"| {hits.agreed} / {hits.false_stops} / {hits.missed} | {wall} "
+            f"| {whole_body} / {len(done)} |"
+        )
+    return "\n".join(rows) + "\n"
+
+
+def _paired(root: Path, pairs: Sequence[str]) -> str:
+    rows = [
+        "| A | B | pairs | successes A | successes B | only A | only B "
+        "| exact McNemar p |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    for pair in pairs:
+        a, _, b = pair.partition(":")
+        total = compare_campaigns(_records(root, a), _records(root, b)).total
+        rows.append(
+            f"| `{a}` | `{b}` | {total.pairs} | {total.successes_a} | "
+            f"{total.successes_b} | {total.only_a} | {total.only_b} | "
+            f"{total.mcnemar_p():.3g} |"
+        )
+    return "\n".join(rows) + "\n"
+
+
+def _reasons(root: Path, names: Sequence[str]) -> str:
+    """Per campaign and surface: the referee's reasons, and the robot's stops."""
+    rows = [
+        "| campaign | surface | failed | strong collision | slip | not grasped "
+        "| other | safety stops (robot) | most stops |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    for name in names:
+        done = finished(_records(root, name))
+        for scene in sorted({r.scene for r in done}, reverse=True):
+            here = [r for r in done if r.scene == scene]
+            failed = [r for r in here if not r.referee.success]
+            count = {k: sum(r.referee.reason == k for r in failed) for k in _REASONS}
+            other = len(failed) - sum(count.values())
+            stops = [r for r in here if stopped(r)]
+            most = Counter(r.object for r in stops).most_common(3)
+            rows.append(
+                f"| `{name}` | {scene} | {len(failed)} | {count['collision']} | "
+                f"{count['slip']} | {count['not_grasped']} | {other} | {len(stops)} "
+                f"| {', '.join(f'{o} x{n}' for o, n in most) or '-'} |"
+            )
+    return "\n".join(rows) + "\n"
+
+
+_REASONS = ("collision", "slip", "not_grasped")
+_KINDS = {"table": _table, "paired": _paired, "reasons": _reasons}
+
+
+def render(text: str, root: Path = RESULTS) -> str:
+    """``text`` with every numbers block generated afresh.
+
+    Args:
+        text: Markdown with numbers blocks.
+        root: the directory holding the campaign directories.
+
+    Raises:
+        ValueError: a block of an unknown kind.
+    """
+
+    def block(match: re.Match[str]) -> str:
+        kind = match["kind"]
+        if kind not in _KINDS:
+            raise ValueError(
+                f"unknown numbers block {kind!r}; valid choices: {', '.join(_KINDS)}"
+            )
+        body = _KINDS[kind](root, match["what"].split())
+        return f"{match['start']}{body}{match['end']}"
+
+    return _BLOCK.sub(block, text)
+
+
+def check(path: Path = DOCS) -> bool:
+    """Whether ``path``'s numbers blocks match the results."""
+    text = path.read_text(encoding="utf-8")
+    return render(text) == text
+
+
+def rewrite(path: Path = DOCS) -> bool:
+    """Regenerate ``path``'s blocks; ``True`` if anything changed."""
+    text = path.read_text(encoding="utf-8")
+    new = render(text)
+    if new != text:
+        path.write_text(new, encoding="utf-8")
+    return new != text
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m executive.campaign.docs_numbers [--check] [FILE]``."""
+    parser = argparse.ArgumentParser(prog="python -m executive.campaign.docs_numbers")
+    parser.add_argument("file", nargs="?", type=Path, default=DOCS)
+    parser.add_argument("--check", action="store_true", help="only compare")
+    args = parser.parse_args(argv)
+    if args.check:
+        if check(args.file):
+            return 0
+        print(
+            f"{args.file}: the numbers differ from docs/results; run "
+            "`python -m executive.campaign.docs_numbers`",
+            file=sys.stderr,
+        )
+        return 1
+    changed = rewrite(args.file)
+    print(f"{args.file}: {'rewritten' if changed else 'already up to date'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
