@@ -14,7 +14,8 @@ there and the campaign directories (under ``docs/results/``) it comes from::
 ``dining_table`` and ``coffee_table``): successes per surface with Wilson 95%
 intervals, the total, the sum over the cells of ``|ours - reference|``, grasp
 agreement, the safety stops against the referee's strong collisions (agreed,
-false, missed), wall time per trial and the trials with whole-body motion.
+on a lighter touch of the furniture, without furniture contact, missed), wall
+time per trial and the trials with whole-body motion.
 ``paired`` gives, per pair ``A:B``, the exact McNemar test on the same seeds;
 ``reasons`` per campaign and surface the referee's failure reasons and the robot's
 safety stops.
@@ -87,7 +88,8 @@ def _interval(successes: int, trials: int) -> str:
 def _table(root: Path, names: Sequence[str]) -> str:
     rows = [
         "| campaign | dining table | coffee table | total | sum of \\|ours - paper\\| "
-        "over the cells | outcome agreed | safety stops: agreed / false / missed "
+        "over the cells | outcome agreed | safety stops: agreed / on a lighter "
+        "touch / without furniture contact / missed "
         "| wall s per trial | whole-body trials |",
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
@@ -119,7 +121,8 @@ def _table(root: Path, names: Sequence[str]) -> str:
         rows.append(
             f"| `{name}` | {per_scene[0]} | {per_scene[1]} | **{total} / {len(done)}** "
             f"| {distance} | {grasp.outcome_agree} / {grasp.trials} "
-            f"| {hits.agreed} / {hits.false_stops} / {hits.missed} | {wall} "
+            f"| {hits.agreed} / {hits.false_light} / {hits.false_none} / {hits.missed} "
+            f"| {wall} "
             f"| {whole_body} / {len(done)} |"
         )
     return "\n".join(rows) + "\n"

@@ -374,13 +374,20 @@ def _agreement_lines(results: Sequence[TrialResult]) -> list[str]:
     lines.append("| | referee: strong collision | referee: none |")
     lines.append("| --- | --- | --- |")
     lines.append(
-        f"| robot stopped | {hits.agreed} | {hits.false_stops} false stops "
-        f"({hits.false_light} on a lighter touch of the furniture, "
+        f"| robot stopped | {hits.agreed} | {hits.false_stops} without a strong "
+        f"collision ({hits.false_light} on a lighter touch of the furniture, "
         f"{hits.false_none} without robot-furniture contact) |"
     )
     lines.append(
         f"| robot did not stop | {hits.missed} missed stops | "
         f"{hits.trials - hits.agreed - hits.false_stops - hits.missed} |"
+    )
+    lines.append("")
+    lines.append(
+        "A stop on a lighter touch stopped a real contact before it grew strong; a "
+        "stop without robot-furniture contact is false for the table but may be real "
+        "otherwise: the robot pushing the object, or an object falling on the base, "
+        "is not a collision for the referee (the paper's criterion is the table)."
     )
     lines.append("")
     if hits.missed_ids:

@@ -201,7 +201,8 @@ def test_collision_agreement_counts_false_and_missed_stops(tmp_path: Path) -> No
     assert hits.missed_ids == ("dining_table/mug/03",)
     _write(tmp_path, records)
     text = write_report(tmp_path).read_text()
-    assert "| robot stopped | 1 | 2 false stops (1 on a lighter touch" in text
+    stops = "| robot stopped | 1 | 2 without a strong collision (1 on a lighter touch"
+    assert stops in text
     assert "1 without robot-furniture contact) |" in text
     assert "| robot did not stop | 1 missed stops | 1 |" in text
     assert "Missed stops: `dining_table/mug/03`." in text
