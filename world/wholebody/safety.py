@@ -74,9 +74,9 @@ class SafetyLimits:
 
 
 def _moving() -> SafetyLimits:
-    # Slow hand motions and base moves: normal grasps measured at most 6.4 N lift,
-    # 2.7 N m shoulder, 4.8 N wrist change; table hits at least 28 N, 6.8 N m, 9 N
-    # (docs/wholebody.md, "Safety stop").
+    # Slow hand motions and base moves: normal grasps measured at most 6.6 N lift,
+    # 4.9 N m shoulder, 6.6 N wrist change (with the depth model); table hits at
+    # least 28 N, 6.8 N m, 9 N on noise-free depth (docs/wholebody.md, "Safety stop").
     return SafetyLimits(
         wrist_force_N=8.0, lift_effort_N=18.0, flex_effort_Nm=5.0, bumper_force_N=5.0
     )
