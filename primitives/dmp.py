@@ -24,6 +24,7 @@ from numpy.typing import ArrayLike, NDArray
 from primitives._hold import discretise, integrate
 from primitives.basis import DEFAULT_ALPHA_X, BasisFunctions, WidthRule, phase
 from primitives.demonstration import smooth_demonstration
+from primitives.end_blend import EndCorrection
 from primitives.errors import InvalidArgumentError, UnknownNameError
 from primitives.formulation import FORMULATIONS, Formulation, forcing_input
 from primitives.learning import LearningOptions, imitate
@@ -233,6 +234,7 @@ class DMP:
         dt: float | None = None,
         *,
         horizon_s: float | None = None,
+        end_at_goal: bool = True,
     ) -> Trajectory:
         r"""Compute the whole motion from ``start`` to ``goal``.
 
@@ -247,6 +249,10 @@ class DMP:
             dt: sample spacing in [s] (default :data:`DEFAULT_DT_S`).
             horizon_s: how long to compute in [s] (default ``duration``); samples
                 are at ``k * dt`` up to and including ``horizon_s``.
+            end_at_goal: add the correction that ends the motion at ``goal``, at
+                rest, at ``duration`` (:mod:`primitives.end_blend`); ``False``
+                gives the transformation system's own output, which is still
+                short of the goal there.
 
         Returns:
             The trajectory, starting at ``t = 0`` at rest.
@@ -262,6 +268,7 @@ class DMP:
             duration_s=self.duration_s if duration is None else duration,
             dt_s=DEFAULT_DT_S if dt is None else dt,
             horizon_s=horizon_s,
+            end_at_goal=end_at_goal,
         )
 
     def subset(self, dims: Sequence[str]) -> DMP:
@@ -316,6 +323,7 @@ def rollout(
     duration_s: float,
     dt_s: float,
     horizon_s: float | None = None,
+    end_at_goal: bool = True,
 ) -> Trajectory:
     r"""Compute a motion of ``dmp`` (see :meth:`DMP.rollout`); pure.
 
@@ -326,6 +334,7 @@ def rollout(
         duration_s: :math:`\tau` in [s], > 0.
         dt_s: sample spacing in [s], > 0.
         horizon_s: computed time in [s] (default ``duration_s``).
+        end_at_goal: end at ``goal``, at rest, at ``duration_s``.
 
     Returns:
         The trajectory.
@@ -346,6 +355,30 @@ def rollout(
             f"at most {_MAX_SAMPLES} are allowed"
         )
     t: NDArray[np.float64] = np.arange(n_steps, dtype=np.float64) * dt
+    y, yd, ydd = _integrate(dmp, y0, g, tau, t)
+    if end_at_goal:
+        y_end, yd_end = _state_at_end(dmp, y0=y0, g=g, tau=tau, dt=dt, t=t, y=y, yd=yd)
+        fix = EndCorrection(g, y_end, yd_end, tau)
+        y, yd, corrected = fix.apply(t / tau, 1.0 / tau, y, yd, ydd)
+        assert corrected is not None
+        ydd = corrected
+    return Trajectory(t=t, y=y, yd=yd, ydd=ydd, dims=dmp.dims)
+
+
+def _integrate(
+    dmp: DMP,
+    y0: NDArray[np.float64],
+    g: NDArray[np.float64],
+    tau: float,
+    t: NDArray[np.float64],
+    *,
+    state: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """The transformation system on the uniform grid ``t``: y, yd, ydd.
+
+    ``state`` is the position and velocity at ``t[0]`` (default: at rest at
+    ``y0``, for a grid from 0).
+    """
     x = phase(t, tau, dmp.alpha_x)
     s, ds_dx = dmp.basis.shape(x, dmp.weights)
     k = dmp.stiffness
@@ -354,13 +387,45 @@ def rollout(
     )
     w = k * g + u
     wd = du_dx * (-dmp.alpha_x / tau * x)[:, None]
-    if n_steps == 1:
-        y, yd = y0[None, :].copy(), np.zeros((1, dmp.n_dims))
+    first_y, first_yd = (y0, np.zeros_like(y0)) if state is None else state
+    if t.size == 1:
+        y, yd = first_y[None, :].copy(), first_yd[None, :].copy()
     else:
-        disc = discretise(k, dmp.alpha_y, tau, dt)
-        y, yd = integrate(disc, y0, np.zeros_like(y0), w, wd)
+        disc = discretise(k, dmp.alpha_y, tau, float(t[1] - t[0]))
+        y, yd = integrate(disc, first_y, first_yd, w, wd)
     ydd = (w - k * y - dmp.alpha_y * tau * yd) / tau**2
-    return Trajectory(t=t, y=y, yd=yd, ydd=ydd, dims=dmp.dims)
+    return y, yd, ydd
+
+
+def _state_at_end(
+    dmp: DMP,
+    *,
+    y0: NDArray[np.float64],
+    g: NDArray[np.float64],
+    tau: float,
+    dt: float,
+    t: NDArray[np.float64],
+    y: NDArray[np.float64],
+    yd: NDArray[np.float64],
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The transformation system's position and velocity at ``tau``.
+
+    Steps of ``dt`` to the last sample at or before ``tau``, then one shorter step
+    onto it (as :class:`primitives.stepper.DMPStepper` predicts it).
+    """
+    k_last = math.floor(tau / dt + 1e-9)
+    if k_last < t.size:
+        y_k, yd_k = y[k_last], yd[k_last]
+    else:
+        grid = np.arange(k_last + 1, dtype=np.float64) * dt
+        y_grid, yd_grid, _ = _integrate(dmp, y0, g, tau, grid)
+        y_k, yd_k = y_grid[-1], yd_grid[-1]
+    rest = tau - k_last * dt
+    if rest <= 1e-9 * tau:
+        return y_k, yd_k
+    pair = np.array([k_last * dt, tau])
+    y_pair, yd_pair, _ = _integrate(dmp, y0, g, tau, pair, state=(y_k, yd_k))
+    return y_pair[-1], yd_pair[-1]
 
 
 def _as_demonstrations(

@@ -33,6 +33,7 @@ from numpy.typing import ArrayLike, NDArray
 from primitives._hold import Discretisation, discretise
 from primitives.coupling import CouplingTerm
 from primitives.dmp import DEFAULT_DT_S, DMP
+from primitives.end_blend import EndCorrection
 from primitives.errors import InvalidArgumentError, MotionNotStartedError
 from primitives.trajectory import Trajectory
 
@@ -58,6 +59,11 @@ class DMPStepper:
         coupling: an optional coupling acceleration, called once per step.
         phase_stop_gain: :math:`\alpha_{px}` in [1/unit^2], >= 0 (0 disables
             phase stopping).
+        end_at_goal: read the plan out with the correction that ends it at the
+            goal, at rest, when the nominal duration has elapsed in phase time
+            (:mod:`primitives.end_blend`; the shortfall is predicted at
+            :meth:`begin` and :meth:`set_goal` by stepping a copy to the end);
+            ``False`` gives the transformation system's own output.
 
     Raises:
         InvalidArgumentError: a negative or non-finite gain.
@@ -69,7 +75,11 @@ class DMPStepper:
         *,
         coupling: CouplingTerm | None = None,
         phase_stop_gain: float = DEFAULT_PHASE_STOP_GAIN,
+        end_at_goal: bool = True,
     ) -> None:
+        self._end_at_goal = bool(end_at_goal)
+        self._fix: EndCorrection | None = None
+        self._fix_stale = False
         if not (math.isfinite(phase_stop_gain) and phase_stop_gain >= 0.0):
             raise InvalidArgumentError(
                 f"phase_stop_gain must be finite and >= 0, got {phase_stop_gain}"
@@ -106,6 +116,8 @@ class DMPStepper:
         self._matrix = np.zeros((2, 6))
         self._hold_sum = np.zeros(2)
         self._constant = np.zeros((2, self._n))
+        self._out = (np.zeros(self._n), np.zeros(self._n))
+        self._rate = 1.0
 
     # ------------------------------------------------------------ MotionSource
     @property
@@ -149,6 +161,10 @@ class DMPStepper:
         self._point(1.0)
         self._rows[2] = self._a
         self._started = True
+        self._rate = 1.0
+        self._fix = None
+        self._fix_stale = self._end_at_goal
+        self._read_out()
 
     def set_goal(self, goal: NDArray[np.float64]) -> None:
         """Move the goal mid-motion; position and velocity stay continuous.
@@ -163,6 +179,11 @@ class DMPStepper:
         self._rows[2] = self._a
         if self._disc is not None:
             self._constant = np.multiply.outer(self._hold_sum, self._k * self._g)
+        if self._end_at_goal:
+            if self._disc is None:
+                self._fix_stale = True
+            else:
+                self._predict_end()
 
     def step(
         self, dt_s: float, executed: NDArray[np.float64] | None = None
@@ -184,9 +205,11 @@ class DMPStepper:
         self._require_started()
         if self._disc is None or self._disc.dt_s != dt_s:
             self._set_step(dt_s)
+        if self._fix_stale:
+            self._predict_end()
         rate = 1.0
         if executed is not None and self._gain > 0.0:
-            lag = self._vector(executed, "executed") - self._rows[0]
+            lag = self._vector(executed, "executed") - self._out[0]
             rate = 1.0 / (1.0 + self._gain * float(lag @ lag))
         x0 = self._x
         decay = -self._alpha_x * rate / self._tau
@@ -212,18 +235,20 @@ class DMPStepper:
         rows[1] = state[1]
         rows[2] = rows[4]
         self._x = x1
-        return state[0], state[1]
+        self._rate = rate
+        self._read_out()
+        return self._out[0].copy(), self._out[1].copy()
 
     # ------------------------------------------------------------------ extras
     @property
     def position(self) -> NDArray[np.float64]:
         """Planned position ``(n_dims,)`` (a copy)."""
-        return np.array(self._rows[0], dtype=np.float64)
+        return self._out[0].copy()
 
     @property
     def velocity(self) -> NDArray[np.float64]:
         """Planned velocity ``(n_dims,)`` (a copy)."""
-        return np.array(self._rows[1], dtype=np.float64)
+        return self._out[1].copy()
 
     @property
     def acceleration(self) -> NDArray[np.float64]:
@@ -234,7 +259,13 @@ class DMPStepper:
             w = w + self._tau**2 * self._vector(
                 self._coupling(y, yd, self._x), "coupling"
             )
-        return np.asarray((w - self._k * y - self._d * self._tau * yd) / self._tau**2)
+        ydd = np.asarray((w - self._k * y - self._d * self._tau * yd) / self._tau**2)
+        if self._fix is None:
+            return ydd
+        u, u_rate = self._normalised_time()
+        _, _, corrected = self._fix.apply(u, u_rate, y, yd, ydd)
+        assert corrected is not None
+        return np.asarray(corrected)
 
     @property
     def goal(self) -> NDArray[np.float64]:
@@ -258,6 +289,46 @@ class DMPStepper:
         )
 
     # ----------------------------------------------------------------- helpers
+    def _normalised_time(self) -> tuple[np.ndarray, float]:
+        """``u`` (1 at the nominal end, in phase time) and ``du/dt`` now."""
+        u = np.asarray(-math.log(self._x) / self._alpha_x)
+        if self._x <= self._end_phase:
+            u = np.asarray(max(1.0, float(u)))
+        return u, self._rate / self._tau
+
+    def _read_out(self) -> None:
+        """The plan as read out: the state, with the end correction."""
+        y, yd = self._rows[0], self._rows[1]
+        if self._fix is None:
+            self._out = (y.copy(), yd.copy())
+            return
+        u, u_rate = self._normalised_time()
+        out_y, out_yd, _ = self._fix.apply(u, u_rate, y, yd)
+        self._out = (np.asarray(out_y), np.asarray(out_yd))
+
+    def _predict_end(self) -> None:
+        """Step a copy, without the correction or phase stopping, to the nominal end."""
+        self._fix_stale = False
+        self._fix = None
+        copy = DMPStepper(
+            self._dmp, coupling=self._coupling, phase_stop_gain=0.0, end_at_goal=False
+        )
+        copy.begin(self._y0, self._g, self._tau)
+        copy._rows[:] = self._rows
+        copy._x = self._x
+        copy._point(self._x)
+        copy._rows[2] = copy._a
+        dt = DEFAULT_DT_S if self._disc is None else self._disc.dt_s
+        # The remaining phase time, stepped at dt, the last step landing on the end.
+        remaining = self._tau * math.log(self._x / math.exp(-self._alpha_x))
+        remaining /= self._alpha_x
+        while remaining > 1e-12:
+            h = min(dt, remaining)
+            copy.step(h)
+            remaining -= h
+        self._fix = EndCorrection(self._g, copy._rows[0], copy._rows[1], self._tau)
+        self._read_out()
+
     def _require_started(self) -> None:
         if not self._started:
             raise MotionNotStartedError("call begin(start, goal, duration_s) first")
@@ -326,6 +397,7 @@ def coupled_rollout(
     goal: ArrayLike | None = None,
     duration: float | None = None,
     dt: float | None = None,
+    end_at_goal: bool = True,
 ) -> Trajectory:
     r"""The whole motion with an external coupling term, stepped (a Python loop).
 
@@ -339,6 +411,7 @@ def coupled_rollout(
         goal: goal position ``(n_dims,)`` (default: the demonstrated one).
         duration: :math:`\tau` in [s] (default: the demonstrated duration).
         dt: sample spacing in [s] (default :data:`primitives.dmp.DEFAULT_DT_S`).
+        end_at_goal: end at the goal, at rest, at the nominal duration.
 
     Returns:
         The trajectory, starting at ``t = 0`` at rest.
@@ -348,12 +421,12 @@ def coupled_rollout(
             positive.
     """
     # The uncoupled rollout validates the arguments and gives the time grid.
-    t = dmp.rollout(start, goal, duration, dt).t
+    t = dmp.rollout(start, goal, duration, dt, end_at_goal=False).t
     y0 = dmp.start if start is None else np.asarray(start, dtype=np.float64)
     g = dmp.goal if goal is None else np.asarray(goal, dtype=np.float64)
     tau = dmp.duration_s if duration is None else float(duration)
     step_s = DEFAULT_DT_S if dt is None else float(dt)
-    stepper = DMPStepper(dmp, coupling=coupling)
+    stepper = DMPStepper(dmp, coupling=coupling, end_at_goal=end_at_goal)
     stepper.begin(y0, g, tau)
     y = np.empty((t.size, dmp.n_dims))
     yd = np.empty_like(y)

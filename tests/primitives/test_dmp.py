@@ -143,7 +143,8 @@ def test_double_duration_stretches_in_time(learned: DMP) -> None:
 
 
 def test_rollout_matches_adaptive_reference(learned: DMP) -> None:
-    rollout = learned.rollout(dt=0.01)
+    # The transformation system itself, without the end correction.
+    rollout = learned.rollout(dt=0.01, end_at_goal=False)
     reference = _reference(learned, rollout.t)
     error = np.max(np.abs(rollout.y - reference), axis=0) / np.ptp(reference, axis=0)
     assert np.all(error < INTEGRATION_TOL)

@@ -148,7 +148,9 @@ def test_coupling_term_pushes_the_plan(position: DMP) -> None:
     free = position.rollout(dt=0.01)
     pushed = coupled_rollout(position, push_up, dt=0.01)
     assert len(calls) > 0
-    assert np.all(pushed.y[1:, 2] > free.y[1:, 2])
+    # Pushed up all the way, and still brought onto the goal at the end.
+    assert np.all(pushed.y[1:-1, 2] > free.y[1:-1, 2])
+    np.testing.assert_allclose(pushed.y[-1], position.goal, atol=1e-12)
     assert np.allclose(pushed.y[:, :2], free.y[:, :2], atol=1e-12)
 
     def zero(y: np.ndarray, yd: np.ndarray, phase: float) -> np.ndarray:
