@@ -47,6 +47,9 @@ class FailureReason(enum.StrEnum):
     JOINT_LIMIT = "joint_limit"
     #: A safety stop: contact or wrist force above the safety threshold.
     COLLISION = "collision"
+    #: Planning found the motion would bring a robot link into the perceived table
+    #: or object: predicted before anything moved (``plan_grasp``).
+    PREDICTED_COLLISION = "predicted_collision"
     #: The executed hand path deviated from the planned one beyond tolerance.
     TRACKING_ERROR = "tracking_error"
     #: The gripper closed on nothing (opening below the empty-hand threshold).

@@ -20,47 +20,30 @@ from dataclasses import dataclass
 from types import MappingProxyType
 
 import numpy as np
-from numpy.typing import NDArray
 
 from common import SPEC_CONFIG
+from primitives import DMPStepper
 from primitives.errors import UnknownNameError
+from skills.approach import sideways_orientation
 from skills.context import RobotHandles
 from skills.errors import SkillSetupError
 from skills.failure import FailureReason
 from skills.grip import grip_problem
 from skills.hand_motion import primitive_approach, straight_move
-from skills.keys import GRASP_WIDTH, TARGET_POSE
+from skills.keys import GRASP_PLAN, GRASP_WIDTH, TARGET_POSE
+from skills.plan_grasp import current_plan
 from skills.primitive_choice import choose_motion, no_primitive_plan
 from skills.sequenced import SequencedSkill
 from skills.steps import CheckStep, GoalStep, Step, WaitStep
 from skills.surface import target_surface
 from skills.target import Target
-from world.rotations import rotation_z
 from world.wholebody.goals import FollowMotionGoal
+from world.wholebody.motion import MotionSource
 
-__all__ = ("SIDEWAYS_GRASP_IN_BASE", "Grasp", "GraspParams", "grasp_orientation")
-
-#: The sideways grasp in the base frame: the palm's approach axis (z) points
-#: forward (+x), its x axis up, its y axis to the right (fingers close sideways).
-SIDEWAYS_GRASP_IN_BASE: NDArray[np.float64] = np.array(
-    [[0.0, 0.0, 1.0], [0.0, -1.0, 0.0], [1.0, 0.0, 0.0]]
-)
-SIDEWAYS_GRASP_IN_BASE.setflags(write=False)
+__all__ = ("Grasp", "GraspParams")
 
 #: The gripper counts as still when its opening changes less than this per tick [m].
 _GRIP_STILL_M = 2e-4
-
-
-def grasp_orientation(base_yaw_rad: float) -> NDArray[np.float64]:
-    """The fixed sideways grasp orientation in the world for a base heading.
-
-    Args:
-        base_yaw_rad: the base's heading [rad].
-
-    Returns:
-        The grasp frame's rotation in the world, (3, 3).
-    """
-    return rotation_z(base_yaw_rad) @ SIDEWAYS_GRASP_IN_BASE
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -109,7 +92,8 @@ class Grasp(SequencedSkill[GraspParams]):
     """Pick up the target: open, primitive approach, straight insert, close, check."""
 
     Params = GraspParams
-    INPUTS = MappingProxyType({"target": TARGET_POSE})
+    INPUTS = MappingProxyType({"target": TARGET_POSE, "plan": GRASP_PLAN})
+    OPTIONAL_INPUTS = frozenset({"plan"})
     OUTPUTS = MappingProxyType({"width": GRASP_WIDTH})
     REPR_PARAMS = ("primitive", "approach_offset_m")
 
@@ -122,27 +106,42 @@ class Grasp(SequencedSkill[GraspParams]):
                 raise SkillSetupError(self.name, str(exc)) from exc
 
     def plan(self) -> Sequence[Step]:
-        """Open, approach, insert, close, verify: built from the target now."""
+        """Open, approach, insert, close, verify: built from the target now.
+
+        With a grasp plan for this target (``plan_grasp``), its approach gives the
+        orientation, the grasp and approach points and the primitive; without one,
+        the paper's sideways grasp at the detected position.
+        """
         p = self.params
         target = self.read("target", Target)
         hsr = self.robot.hsr
-        motion = choose_motion(
-            self.robot.library,
-            "grasp",
-            self.params.primitive,
-            target,
-            target_surface("auto", target, self.robot.hsr.spec),
-        )
+        plan = current_plan(self, target)
+        if plan is not None:
+            motion: MotionSource | str = DMPStepper(
+                self.robot.library.primitive(plan.primitive).subset(("x", "y", "z"))
+            )
+            grasp_point = np.array(plan.grasp_point_world)
+            orientation = np.array(plan.orientation_world)
+            pre_point = np.array(plan.approach_point_world)
+            offset_m = float(np.linalg.norm(grasp_point - pre_point))
+        else:
+            motion = choose_motion(
+                self.robot.library,
+                "grasp",
+                self.params.primitive,
+                target,
+                target_surface("auto", target, self.robot.hsr.spec),
+            )
+            grasp_point = np.array(target.position_world)
+            grasp_point[2] = max(
+                grasp_point[2], target.table_height_m + p.min_height_above_table_m
+            )
+            orientation = sideways_orientation(hsr.base_pose().yaw_rad)
+            approach_dir = orientation[:, 2]  # the palm's z axis, horizontal forward
+            pre_point = grasp_point - p.approach_offset_m * approach_dir
+            offset_m = p.approach_offset_m
         if isinstance(motion, str):
             return no_primitive_plan(motion)
-        grasp_point = np.array(target.position_world)
-        grasp_point[2] = max(
-            grasp_point[2], target.table_height_m + p.min_height_above_table_m
-        )
-        yaw = hsr.base_pose().yaw_rad
-        orientation = grasp_orientation(yaw)
-        approach_dir = orientation[:, 2]  # the palm's z axis, horizontal forward
-        pre_point = grasp_point - p.approach_offset_m * approach_dir
 
         def approach_goal() -> FollowMotionGoal:
             return primitive_approach(
@@ -158,7 +157,7 @@ class Grasp(SequencedSkill[GraspParams]):
 
         def insert_goal() -> FollowMotionGoal:
             # Minimum-jerk peak speed is 1.875 x the mean speed.
-            duration = max(1.0, 1.875 * p.approach_offset_m / p.insert_speed_mps)
+            duration = max(1.0, 1.875 * offset_m / p.insert_speed_mps)
             return straight_move(
                 grasp_point,
                 duration_s=duration,

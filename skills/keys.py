@@ -14,13 +14,23 @@ from __future__ import annotations
 
 import re
 
-__all__ = ("GRASP_WIDTH", "KEY_PATTERN", "PLACE_TARGET", "TARGET_POSE", "is_valid_key")
+__all__ = (
+    "GRASP_PLAN",
+    "GRASP_WIDTH",
+    "KEY_PATTERN",
+    "PLACE_TARGET",
+    "TARGET_POSE",
+    "is_valid_key",
+)
 
 #: What a blackboard key name looks like.
 KEY_PATTERN = re.compile(r"[a-z][a-z0-9_]*(/[a-z][a-z0-9_]*)*")
 
 #: The detected pose of the object to manipulate (written by detection).
 TARGET_POSE = "target_pose"
+#: The chosen grasp approach and its checked plan (written by plan_grasp, read by
+#: pregrasp and grasp).
+GRASP_PLAN = "grasp_plan"
 #: The gripper opening measured once the grasp closed [m] (written by grasp).
 GRASP_WIDTH = "grasp_width"
 #: Where to put the held object down (written by place_target, read by place).

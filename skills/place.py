@@ -32,10 +32,10 @@ from numpy.typing import NDArray
 
 from common import SPEC_CONFIG
 from primitives.errors import UnknownNameError
+from skills.approach import sideways_orientation
 from skills.context import RobotHandles
 from skills.errors import SkillSetupError
 from skills.failure import FailureReason
-from skills.grasp import grasp_orientation
 from skills.grip import grip_problem
 from skills.hand_motion import primitive_approach, straight_move
 from skills.keys import PLACE_TARGET
@@ -277,7 +277,7 @@ class Place(SequencedSkill[PlaceParams]):
         place_point = np.array(target.position_world)
         release_point = place_point + np.array([0.0, 0.0, p.release_height_m])
         above = release_point + np.array([0.0, 0.0, p.above_m])
-        orientation = grasp_orientation(hsr.base_pose().yaw_rad)
+        orientation = sideways_orientation(hsr.base_pose().yaw_rad)
         back_dir = -orientation[:, 2]
 
         def approach() -> FollowMotionGoal:

@@ -1,9 +1,11 @@
-"""``pregrasp``: the arm to the named pregrasp configuration of the surface.
+"""``pregrasp``: the arm to the pregrasp of the planned approach, or of the surface.
 
-As in the paper, one pregrasp configuration per surface (a lower one for low
-surfaces), chosen here from the detected table height rather than from a scene
-name the robot could not know. The joints move together (one minimum-jerk profile)
-so the hand does not sweep through the table.
+With a grasp plan on the blackboard (``plan_grasp``), the arm goes to the pregrasp
+computed for the chosen approach and this target. Without one, as in the paper: one
+pregrasp configuration per surface (a lower one for low surfaces), chosen here from
+the detected table height rather than from a scene name the robot could not know.
+The joints move together (one minimum-jerk profile) so the hand does not sweep
+through the table.
 """
 
 from __future__ import annotations
@@ -15,13 +17,14 @@ from types import MappingProxyType
 from common import SPEC_CONFIG
 from skills.context import RobotHandles
 from skills.errors import SkillSetupError
-from skills.keys import TARGET_POSE
+from skills.keys import GRASP_PLAN, TARGET_POSE
+from skills.plan_grasp import current_plan
 from skills.sequenced import SequencedSkill
 from skills.steps import GoalStep, Step
 from skills.surface import SurfaceChoice, target_surface
 from skills.target import Target
 from world.errors import UnknownNameError
-from world.wholebody.goals import ArmConfigurationGoal
+from world.wholebody.goals import ArmConfigurationGoal, BasePoseGoal
 
 __all__ = ("Pregrasp", "PregraspParams")
 
@@ -56,7 +59,8 @@ class Pregrasp(SequencedSkill[PregraspParams]):
     """Move the arm to the pregrasp configuration for the target's surface."""
 
     Params = PregraspParams
-    INPUTS = MappingProxyType({"target": TARGET_POSE})
+    INPUTS = MappingProxyType({"target": TARGET_POSE, "plan": GRASP_PLAN})
+    OPTIONAL_INPUTS = frozenset({"plan"})
     REPR_PARAMS = ("surface", "high", "low")
 
     def on_robot_setup(self, robot: RobotHandles) -> None:
@@ -71,11 +75,34 @@ class Pregrasp(SequencedSkill[PregraspParams]):
                 raise SkillSetupError(self.name, str(exc)) from exc
 
     def plan(self) -> Sequence[Step]:
-        """One configuration goal for the target's surface class."""
+        """The planned approach's pregrasp, else the target's surface class's."""
         target = self.read("target", Target)
         p = self.params
         cls = target_surface(p.surface, target, self.robot.hsr.spec)
         name, via = (p.low, p.low_via) if cls == "low" else (p.high, p.high_via)
+        plan = current_plan(self, target)
+        if plan is not None:
+            steps: list[Step] = []
+            if plan.base_world is not None:
+                x, y, yaw = plan.base_world
+                base = BasePoseGoal(x_m=x, y_m=y, yaw_rad=yaw)
+                steps.append(GoalStep("base for the approach", lambda: base))
+            if via is not None:
+                steps.append(GoalStep(f"to {via}", self._goal_for(via)))
+            if plan.pregrasp is not None:
+                label = f"pregrasp_{plan.approach.name}"
+                goal = ArmConfigurationGoal(
+                    positions=dict(plan.pregrasp),
+                    name=label,
+                    tolerance=p.tolerance_rad,
+                    timeout_s=p.timeout_s,
+                )
+                steps.append(GoalStep(f"to {label}", lambda: goal))
+            else:
+                assert plan.pregrasp_name is not None
+                name = plan.pregrasp_name
+                steps.append(GoalStep(f"to {name}", self._goal_for(name)))
+            return tuple(steps)
         names = (name,) if via is None else (via, name)
         return tuple(GoalStep(f"to {n}", self._goal_for(n)) for n in names)
 

@@ -95,6 +95,9 @@ class Skill(py_trees.behaviour.Behaviour, Generic[P]):
     Params: ClassVar[type[Any]] = NoParams
     #: Input port -> default blackboard key.
     INPUTS: ClassVar[Mapping[str, str]] = MappingProxyType({})
+    #: Input ports the skill uses when a node wrote them and does without
+    #: otherwise (read with :meth:`has` first); a tree need not write them.
+    OPTIONAL_INPUTS: ClassVar[frozenset[str]] = frozenset()
     #: Output port -> default blackboard key.
     OUTPUTS: ClassVar[Mapping[str, str]] = MappingProxyType({})
     #: The params shown by ``repr`` (``None``: all of them).

@@ -22,6 +22,14 @@ primitives:
       Sideways grasp approach for low surfaces such as the coffee table (top
       0.42 m): down early, then forward level onto the object (convex).
       Demonstration: configs/demos/grasp_coffee.yaml.
+  grasp_top_down:
+    file: top_down_grasp.yaml
+    description: >-
+      Top-down grasp approach recorded at the dining table with the palm down:
+      forward high over the table, then down onto the point above the object.
+      Serves both tables (the Hoffmann form keeps its shape for any start and
+      goal). Used by the top_down and rim approaches (configs/approaches/).
+      Demonstration: configs/demos/grasp_top_down.yaml.
 
 skills:
   # The paper used one primitive per surface and a lower pregrasp for objects

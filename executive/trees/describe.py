@@ -34,7 +34,10 @@ def _node_line(spec: NodeSpec) -> str:
     if isinstance(spec, SkillSpec):
         parts = [f"skill {spec.skill}"]
         if spec.inputs:
-            ins = ", ".join(f"{p}<-{k}" for p, k in spec.inputs.items())
+            ins = ", ".join(
+                f"{p}<-{k}" + (" (if written)" if k in spec.optional_inputs else "")
+                for p, k in spec.inputs.items()
+            )
             parts.append(f"reads {ins}")
         if spec.outputs:
             outs = ", ".join(f"{p}->{k}" for p, k in spec.outputs.items())

@@ -122,7 +122,7 @@ def validate_data_flow(spec: TreeSpec, *, provided_keys: Iterable[str] = ()) -> 
     for path, node in nodes:
         if isinstance(node, SkillSpec):
             for key in node.inputs.values():
-                if key not in written:
+                if key not in written and key not in node.optional_inputs:
                     raise UnwrittenKeyError(
                         key,
                         reader=path,

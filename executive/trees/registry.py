@@ -108,8 +108,8 @@ def default_registry() -> SkillRegistry:
     """Return the registry of every skill Lucy ships.
 
     Returns:
-        A new registry: detect, align, pregrasp, grasp, retreat, place_target,
-        place and the condition object_held.
+        A new registry: detect, align, plan_grasp, pregrasp, grasp, retreat,
+        place_target, place and the condition object_held.
     """
     from skills.align import Align
     from skills.detect import Detect
@@ -117,6 +117,7 @@ def default_registry() -> SkillRegistry:
     from skills.object_held import ObjectHeld
     from skills.place import Place
     from skills.place_target import PlaceTarget
+    from skills.plan_grasp import PlanGrasp
     from skills.pregrasp import Pregrasp
     from skills.retreat import Retreat
 
@@ -124,6 +125,7 @@ def default_registry() -> SkillRegistry:
         {
             "detect": Detect,
             "align": Align,
+            "plan_grasp": PlanGrasp,
             "pregrasp": Pregrasp,
             "grasp": Grasp,
             "retreat": Retreat,

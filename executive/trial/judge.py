@@ -17,6 +17,7 @@ can be compared (``executive/campaign/report.py``).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 import py_trees
@@ -26,7 +27,8 @@ from executive.runner import RunResult, RunStart, TickRecord
 from executive.trees.success import SuccessCriterion, Thresholds, TrialFacts
 from executive.trial.record import DetectionCheck, Verdict
 from skills.failure import FailureReason
-from skills.keys import TARGET_POSE
+from skills.keys import GRASP_PLAN, TARGET_POSE
+from skills.plan_grasp import GraspPlan
 from skills.target import Target
 from world import HSR
 from world.referee import Referee
@@ -102,11 +104,20 @@ class TrialJudge:
         self._blackboard.register_key(
             key="target", access=Access.READ, remap_to="/" + TARGET_POSE
         )
+        self._blackboard.register_key(
+            key="plan", access=Access.READ, remap_to="/" + GRASP_PLAN
+        )
+        self._plan: GraspPlan | None = None
 
     @property
     def hold_s(self) -> float:
         """How long the runner keeps the sim going after the tree, for the check."""
         return self.params.hold_check_s
+
+    @property
+    def grasp_plan(self) -> dict[str, Any] | None:
+        """The last grasp plan the robot acted on (``plan_grasp``), as plain data."""
+        return None if self._plan is None else self._plan.summary()
 
     @property
     def detections(self) -> tuple[DetectionCheck, ...]:
@@ -124,6 +135,7 @@ class TrialJudge:
         self._start_object = self._referee.object_position_m()
         self._detections = []
         self._target = None
+        self._plan = None
 
     def on_tick(self, record: TickRecord) -> None:
         """Watch for the object being held and for detections; sum base travel."""
@@ -142,6 +154,12 @@ class TrialJudge:
             if isinstance(target, Target) and target is not self._target:
                 self._target = target
                 self._detections.append(self._check(target, record.sim_time_s))
+        if self._blackboard.exists("plan"):
+            plan = self._blackboard.get("plan")
+            # Only a plan for this run's target: the blackboard keeps keys a tree
+            # without planning does not clear.
+            if isinstance(plan, GraspPlan) and plan.target is self._target:
+                self._plan = plan
 
     def on_finish(self, result: RunResult) -> None:
         """Hold the robot still for the hold check the runner runs next."""

@@ -239,6 +239,9 @@ class TrialRecord:
         budget_s: the sim-time budget of the tree [s].
         tick_rate_hz: the tick rate [Hz].
         library: the primitive library file, or ``None`` for the shipped one.
+        grasp_plan: the grasp plan the robot acted on (``plan_grasp``: the chosen
+            approach, its predicted failure, every approach's prediction), or
+            ``None`` without planning.
         provenance: the Lucy version and commit that ran the trial.
     """
 
@@ -267,6 +270,7 @@ class TrialRecord:
     budget_s: float = 120.0
     tick_rate_hz: float = 10.0
     library: str | None = None
+    grasp_plan: Mapping[str, Any] | None = None
     provenance: Provenance = field(default_factory=Provenance.here)
 
     #: Keys that hold wall times: they differ between runs of the same trial.
@@ -319,6 +323,9 @@ class TrialRecord:
             "budget_s": self.budget_s,
             "tick_rate_hz": self.tick_rate_hz,
             "library": self.library,
+            **(
+                {} if self.grasp_plan is None else {"grasp_plan": dict(self.grasp_plan)}
+            ),
             "provenance": self.provenance.to_json(),
         }
 
@@ -398,6 +405,7 @@ class TrialRecord:
             budget_s=float(data.get("budget_s", 120.0)),
             tick_rate_hz=float(data.get("tick_rate_hz", 10.0)),
             library=None if data.get("library") is None else str(data["library"]),
+            grasp_plan=data.get("grasp_plan"),
             provenance=Provenance.from_json(data.get("provenance")),
         )
 

@@ -178,4 +178,5 @@ def run_trial(
         budget_s=request.budget_s,
         tick_rate_hz=request.tick_rate_hz,
         library=None if request.library is None else _relative(request.library),
+        grasp_plan=judge.grasp_plan,
     )

@@ -52,6 +52,7 @@ CLAIMS = {
     "primitives": ("primitives/*.yaml",),
     "demos": ("demos/*.yaml", "demos/**/*.csv"),
     "campaigns": ("campaigns/*.yaml",),
+    "approaches": ("approaches/*.yaml",),
 }
 #: A placed object rests on the table top: its lowest point within this of the
 #: top after the scene's settle time [m] (measured < 1 mm for every object).
@@ -132,6 +133,17 @@ def test_scene_loads(path: Path) -> None:
     spec = load_scene_spec(path)
     assert spec.name == path.stem
     assert path.stem in available_scenes()
+
+
+@_params("approaches")
+def test_approach_loads_and_names_library_primitives(path: Path) -> None:
+    from primitives import PrimitiveLibrary
+    from skills.approach import load_approach
+
+    spec = load_approach(path)
+    library = PrimitiveLibrary.load()
+    for name in spec.primitives.values():
+        assert {"x", "y", "z"} <= set(library.primitive(name).dims)
 
 
 @_params("objects")

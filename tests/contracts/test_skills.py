@@ -21,7 +21,13 @@ from common import ConfigError, parse_spec
 from executive.trees.registry import default_registry
 from executive.trial.rig import Rig
 from skills.failure import FailureReason
-from skills.keys import GRASP_WIDTH, PLACE_TARGET, TARGET_POSE, is_valid_key
+from skills.keys import (
+    GRASP_PLAN,
+    GRASP_WIDTH,
+    PLACE_TARGET,
+    TARGET_POSE,
+    is_valid_key,
+)
 from skills.skill import Skill
 from skills.target import Target
 from tests.skills.robot_rig import (
@@ -59,10 +65,21 @@ def _beside(driver: SkillDriver) -> Target:
 #: What the run has on the blackboard for each key some skill reads, as the
 #: nodes before it would have left it: the detected box, a place beside it, and
 #: the grip width of the noodle box. A new input key needs an entry here.
+def _planned(driver: SkillDriver) -> object:
+    """What plan_grasp leaves for the detected target (its best plan, run or not)."""
+    from skills.plan_grasp import PlanGrasp, PlanGraspParams
+
+    planner = PlanGrasp(name="plan_grasp", params=PlanGraspParams(enforce=False))
+    driver.setup(planner)
+    plan, _ranking = planner.plan_now()
+    return plan
+
+
 INPUT_VALUES: dict[str, Callable[[SkillDriver], object]] = {
     TARGET_POSE: _detected,
     PLACE_TARGET: _beside,
     GRASP_WIDTH: lambda driver: 0.095,
+    GRASP_PLAN: _planned,
 }
 
 

@@ -112,8 +112,8 @@ def test_tree_detail_and_dot(
     out = capsys.readouterr().out
     assert "success: held" in out
     assert (
-        "grasp [skill grasp; reads target<-target_pose; writes width->grasp_width"
-        in out
+        "grasp [skill grasp; reads target<-target_pose, plan<-grasp_plan (if written); "
+        "writes width->grasp_width" in out
     )
     assert "approach_speed_mps=0.06" in out
     assert "retry [retry: attempts=5]" in out

@@ -84,7 +84,11 @@ def test_unknown_names_list_the_choices(library: PrimitiveLibrary) -> None:
     assert isinstance(info.value, InputError)
     with pytest.raises(UnknownNameError) as info:
         library.primitive("grasp_kitchen")
-    assert set(info.value.available) == {"grasp_dining", "grasp_coffee"}
+    assert set(info.value.available) == {
+        "grasp_dining",
+        "grasp_coffee",
+        "grasp_top_down",
+    }
 
 
 def _library(tmp_path: Path, text: str) -> Path:

@@ -48,12 +48,14 @@ class HSRKinematics:
         mjcf: the robot file (default ``world/assets/hsrb/hsrb.xml``).
 
     Attributes:
+        mjcf: the robot file it was built from.
         model: the Pinocchio model.
         joint_names: the independent joints this class takes (base, arm, head,
             gripper); the torso and finger joints follow them.
     """
 
     def __init__(self, mjcf: Path = HSRB_MJCF) -> None:
+        self.mjcf = Path(mjcf)
         self.model: pin.Model = pin.buildModelFromMJCF(str(mjcf))
         self._data = self.model.createData()
         self.joint_names: tuple[str, ...] = (

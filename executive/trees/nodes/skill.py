@@ -35,6 +35,7 @@ class SkillSpec:
         inputs: every input port -> blackboard key (defaults applied).
         outputs: every output port -> blackboard key (defaults applied).
         where: file and line.
+        optional_inputs: the keys of the inputs the skill can do without.
     """
 
     kind: ClassVar[str] = "skill"
@@ -45,6 +46,7 @@ class SkillSpec:
     inputs: Mapping[str, str]
     outputs: Mapping[str, str]
     where: Location
+    optional_inputs: frozenset[str] = frozenset()
 
     @property
     def children(self) -> tuple[NodeSpec, ...]:
@@ -92,13 +94,18 @@ class SkillKind(NodeKind[SkillSpec]):
             what=what,
             line=params_line,
         )
+        inputs = _ports(raw, ctx, "in", cls.INPUTS, skill)
+        optional: frozenset[str] = getattr(cls, "OPTIONAL_INPUTS", frozenset())
         return SkillSpec(
             name=name,
             skill=skill,
             params=params,
-            inputs=MappingProxyType(_ports(raw, ctx, "in", cls.INPUTS, skill)),
+            inputs=MappingProxyType(inputs),
             outputs=MappingProxyType(_ports(raw, ctx, "out", cls.OUTPUTS, skill)),
             where=ctx.where,
+            optional_inputs=frozenset(
+                k for port, k in inputs.items() if port in optional
+            ),
         )
 
     def build(self, spec: SkillSpec, builder: BuildContext) -> Behaviour:

@@ -1,0 +1,28 @@
+# Pick-up with the grasp approach chosen by context (issue #15): after alignment,
+# plan_grasp plans every approach of configs/approaches/ that applies to what was
+# seen (sideways, top-down, rim), checks each with the whole-body kinematics and the
+# sweep of the robot's collision geoms against the perceived table and object, and
+# picks the first feasible one; pregrasp and grasp then follow its plan. A
+# predicted failure ends the trial before anything moves (no recovery here).
+#
+#   lucy run configs/tasks/grasp_approaches.yaml --scene dining_table --object sponge --seed 101
+name: grasp_approaches
+description: Detect, align, plan the grasp approach, pregrasp, grasp, retreat
+success: held
+root:
+  sequence: pick_up
+  memory: true
+  children:
+    - timeout: {duration_s: 30.0}
+      name: find
+      child:
+        retry: {attempts: 5}
+        child:
+          skill: detect
+    - skill: align
+    - skill: plan_grasp
+      params: {approaches: [sideways, top_down, rim]}   # in order of preference
+    - skill: pregrasp
+    - skill: grasp
+    - skill: retreat
+    - skill: object_held

@@ -1,0 +1,734 @@
+"""``plan_grasp``: choose a grasp approach, and predict its failures before moving.
+
+For the detected target, each approach of ``configs/approaches/`` that applies to
+what perception saw (:func:`skills.approach.applicable`) is planned and checked
+without moving anything:
+
+1. its grasp orientation, grasp point and approach point (the grasp point moved
+   back along the approach axis by the approach's offset);
+2. a pregrasp computed for it: the arm configuration, found by the whole-body
+   server's reach check, that puts the hand the approach's ``pregrasp_back_m``
+   behind and ``pregrasp_up_m`` above the approach point in its orientation (the
+   approach's hand-written ``pregrasp`` only when none is found);
+3. its primitive rolled out from there to the approach point, in the base frame as
+   the server will step it, then the straight move to the grasp point;
+4. the whole-body kinematics along that path (the reach check, waypoint by
+   waypoint, the base free to join): a waypoint it cannot reach is ``unreachable``;
+5. the sweep of every robot collision geom (:class:`world.robot.RobotCollision`)
+   along the path against the perceived table top (a slab from the seen near edge)
+   and the object's fitted box: a clearance below the margin is a
+   ``predicted_collision``, naming the geom, the obstacle and where on the path.
+
+The approaches are ranked (feasible first, in the order given, then by clearance)
+and the first feasible one is written to the blackboard as a :class:`GraspPlan`
+for ``pregrasp`` and ``grasp``; when none is feasible the skill fails with the
+first approach's reason before anything moves. Everything comes from the robot's
+senses and its own model: the detection, the base pose, the joint states.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from common import SPEC_CONFIG
+from common.errors import InputError
+from skills.approach import (
+    ApproachSpec,
+    applicable,
+    grasp_point,
+    grasp_rotation,
+    load_approaches,
+    width_across_fingers,
+)
+from skills.context import RobotHandles
+from skills.errors import SkillSetupError
+from skills.failure import FailureReason
+from skills.keys import GRASP_PLAN, TARGET_POSE
+from skills.sequenced import SequencedSkill
+from skills.skill import Skill
+from skills.steps import Step, StepStatus
+from skills.surface import target_surface
+from skills.target import Target
+from world.robot.collision import Obstacle, RobotCollision, box_obstacle
+from world.robot.names import ARM_JOINTS, BASE_JOINTS, GRASP_SITE, GRIPPER_JOINT
+from world.rotations import rotation_error, rotation_z
+
+__all__ = (
+    "ApproachPrediction",
+    "GraspPlan",
+    "PlanGrasp",
+    "PlanGraspParams",
+    "current_plan",
+)
+
+FloatArray = NDArray[np.float64]
+
+#: Starting points for the pregrasp search per orientation (the reach check also
+#: starts from the current configuration): the palm down needs the wrist bent down
+#: from an arm near horizontal, which the search does not find from the arm raised.
+_PREGRASP_SEEDS: dict[str, tuple[dict[str, float], ...]] = {
+    "top_down": (
+        {"arm_lift_joint": 0.55, "arm_flex_joint": -1.25, "wrist_flex_joint": -1.88},
+        {"arm_lift_joint": 0.5, "arm_flex_joint": -1.3, "wrist_flex_joint": -1.8},
+        {"arm_lift_joint": 0.3, "arm_flex_joint": -1.57, "wrist_flex_joint": -1.57},
+    ),
+    "angled": (
+        {"arm_lift_joint": 0.4, "arm_flex_joint": -1.2, "wrist_flex_joint": -1.2},
+    ),
+}
+
+#: The finger geoms: an object that fits the opening sits between them at the end.
+_FINGER_GEOMS = (
+    "hand_l_proximal_phalanx",
+    "hand_l_distal_phalanx",
+    "hand_l_finger_pad",
+    "hand_r_proximal_phalanx",
+    "hand_r_distal_phalanx",
+    "hand_r_finger_pad",
+)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class PlanGraspParams:
+    """Parameters of ``plan_grasp``.
+
+    Attributes:
+        approaches: the approaches to consider, in order of preference
+            (``configs/approaches/<name>.yaml``).
+        approach_speed_mps: mean hand speed along the primitive, as ``grasp``
+            executes it [m/s].
+        min_approach_s: shortest primitive duration [s].
+        samples: waypoints checked along the primitive [-].
+        insert_samples: waypoints checked along the straight move [-].
+        table_margin_m: a robot geom closer than this to the perceived table top is
+            a predicted collision [m].
+        object_margin_m: ... closer than this to the object's box (the fingers
+            excepted on the straight move, where they straddle it) [m].
+        table_depth_m: the perceived table top reaches this far from its seen near
+            edge [m].
+        orientation_tolerance_deg: the pregrasp must hold the approach's
+            orientation this well [deg].
+        tolerance_m: reach tolerance of the pregrasp and the waypoints [m].
+        open_width_m: the finger opening on the approach, as ``grasp`` opens [m].
+        limit_margin: a waypoint that needs an arm joint within this share of its
+            range of a limit is unreachable: the servo would push on its stop [-].
+        min_edge_distance_m: a base placed for the approach stays at least this
+            far behind the table's seen near edge (as ``align`` keeps it) [m].
+        min_base_move_m: a base placement nearer than this to where the base is
+            is not driven to [m].
+        enforce: fail before moving when no approach is feasible; ``False`` runs
+            the best-ranked planned approach anyway and only records the
+            prediction (to measure the prediction against what happens).
+    """
+
+    __pydantic_config__ = SPEC_CONFIG
+    approaches: tuple[str, ...] = ("sideways", "top_down", "rim")
+    approach_speed_mps: float = 0.06
+    min_approach_s: float = 2.5
+    samples: int = 20
+    insert_samples: int = 5
+    table_margin_m: float = 0.003
+    object_margin_m: float = 0.0
+    table_depth_m: float = 1.2
+    orientation_tolerance_deg: float = 10.0
+    tolerance_m: float = 0.01
+    open_width_m: float = 0.135
+    limit_margin: float = 0.005
+    min_edge_distance_m: float = 0.40
+    min_base_move_m: float = 0.02
+    enforce: bool = True
+
+    def __post_init__(self) -> None:
+        """Validate ranges."""
+        if not self.approaches:
+            raise ValueError("approaches: name at least one")
+        if min(self.samples, self.insert_samples) < 2:
+            raise ValueError("samples and insert_samples must be at least 2")
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class ApproachPrediction:
+    """What planning predicts for one approach.
+
+    Attributes:
+        approach: its name.
+        feasible: no predicted failure.
+        failure: the predicted failure (``unreachable``, ``predicted_collision``),
+            or ``None``.
+        message: why, or a summary of a feasible plan.
+        min_clearance_m: the smallest clearance along the path (table or object)
+            [m]; ``nan`` when not computed.
+        closest: the geom and obstacle of that clearance (``wrist_roll_housing/
+            table``).
+    """
+
+    approach: str
+    feasible: bool
+    failure: FailureReason | None
+    message: str
+    min_clearance_m: float = math.nan
+    closest: str = ""
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class GraspPlan:
+    """The chosen approach, ready for ``pregrasp`` and ``grasp`` (blackboard).
+
+    Attributes:
+        target: the target it was planned for.
+        approach: the approach.
+        orientation_world: the grasp orientation, (3, 3).
+        grasp_point_world: where the grasp point closes, (3,) [m].
+        approach_point_world: where the primitive ends, (3,) [m].
+        pregrasp: arm joint positions of the computed pregrasp, or ``None`` to
+            use the approach's named configuration.
+        pregrasp_name: the approach's hand-written fallback, if used.
+        base_world: where the base goes before the pregrasp, ``(x, y, yaw)`` in
+            the odometry frame, or ``None`` to stay (the whole-body reach check
+            placed it so the arm reaches the approach without the base).
+        primitive: the library primitive of the approach for this surface.
+        path_world: the planned grasp-point path (primitive, then the straight
+            move), (n, 3) [m], for the recording.
+        ranking: every approach's prediction, the chosen one first.
+    """
+
+    target: Target
+    approach: ApproachSpec
+    orientation_world: FloatArray
+    grasp_point_world: FloatArray
+    approach_point_world: FloatArray
+    pregrasp: Mapping[str, float] | None
+    pregrasp_name: str | None
+    base_world: tuple[float, float, float] | None
+    primitive: str
+    path_world: FloatArray
+    ranking: tuple[ApproachPrediction, ...] = field(default_factory=tuple)
+
+    def summary(self) -> dict[str, object]:
+        """The plan as plain data, for the trial record."""
+        chosen = next(
+            (p for p in self.ranking if p.approach == self.approach.name), None
+        )
+        predicted = None
+        if chosen is not None and chosen.failure is not None:
+            predicted = chosen.failure.value
+        return {
+            "approach": self.approach.name,
+            "primitive": self.primitive,
+            "predicted_failure": predicted,
+            "base_moved": self.base_world is not None,
+            "ranking": [
+                {
+                    "approach": p.approach,
+                    "feasible": p.feasible,
+                    "failure": None if p.failure is None else p.failure.value,
+                    "message": p.message,
+                    "min_clearance_m": (
+                        None
+                        if math.isnan(p.min_clearance_m)
+                        else round(p.min_clearance_m, 4)
+                    ),
+                    "closest": p.closest,
+                }
+                for p in self.ranking
+            ],
+        }
+
+
+def current_plan(skill: Skill[Any], target: Target) -> GraspPlan | None:
+    """The grasp plan on ``skill``'s ``plan`` port, if it was made for ``target``.
+
+    ``pregrasp`` and ``grasp`` follow a plan only for the target they act on; a
+    plan for an earlier detection, or none, leaves them to their own defaults.
+    """
+    if not skill.has("plan"):
+        return None
+    plan = skill.read("plan", object)
+    return plan if isinstance(plan, GraspPlan) and plan.target is target else None
+
+
+class _PlanStep(Step):
+    """One tick: plan every approach, write the best, or fail with its reason."""
+
+    def __init__(self, skill: PlanGrasp) -> None:
+        super().__init__("plan")
+        self._skill = skill
+
+    def start(self, robot: RobotHandles, now_s: float) -> None:
+        """Nothing to start."""
+
+    def poll(self, robot: RobotHandles, now_s: float) -> StepStatus:
+        """Plan now (the robot stands still; nothing moves)."""
+        plan, ranking = self._skill.plan_now()
+        self._skill.last_ranking = ranking
+        if plan is None:
+            first = ranking[0] if ranking else None
+            reason = FailureReason.UNREACHABLE
+            if any(p.failure is FailureReason.PREDICTED_COLLISION for p in ranking):
+                reason = FailureReason.PREDICTED_COLLISION
+            detail = "; ".join(f"{p.approach}: {p.message}" for p in ranking)
+            return StepStatus(
+                failure=reason,
+                message=f"plan: no approach is feasible ({detail})"
+                if first is not None
+                else "plan: no approach applies",
+            )
+        self._skill.write("plan", plan)
+        chosen = next(p for p in ranking if p.approach == plan.approach.name)
+        verdict = chosen.message if chosen.feasible else f"predicted: {chosen.message}"
+        return StepStatus(done=True, message=f"plan: {plan.approach.name} ({verdict})")
+
+
+class PlanGrasp(SequencedSkill[PlanGraspParams]):
+    """Choose the grasp approach for the target; predict failures before moving."""
+
+    Params = PlanGraspParams
+    INPUTS = MappingProxyType({"target": TARGET_POSE})
+    OUTPUTS = MappingProxyType({"plan": GRASP_PLAN})
+    REPR_PARAMS = ("approaches",)
+
+    def on_robot_setup(self, robot: RobotHandles) -> None:
+        """Load the approaches and check their primitives exist."""
+        try:
+            self._approaches = load_approaches(self.params.approaches)
+        except InputError as exc:
+            raise SkillSetupError(self.name, str(exc)) from exc
+        for spec in self._approaches:
+            for name in spec.primitives.values():
+                try:
+                    robot.library.primitive(name)
+                except InputError as exc:
+                    raise SkillSetupError(
+                        self.name, f"approach {spec.name}: {exc}"
+                    ) from exc
+        self._collision = RobotCollision(robot.kinematics)
+        self.last_ranking: tuple[ApproachPrediction, ...] = ()
+
+    def plan(self) -> Sequence[Step]:
+        """One step: plan, and write the plan or fail."""
+        return (_PlanStep(self),)
+
+    # ------------------------------------------------------------- planning
+    def plan_now(self) -> tuple[GraspPlan | None, tuple[ApproachPrediction, ...]]:
+        """Plan every applicable approach for the target; the best and the ranking."""
+        target = self.read("target", Target)
+        hsr = self.robot.hsr
+        detection = target.detection
+        if detection is None:
+            miss = ApproachPrediction(
+                approach="-",
+                feasible=False,
+                failure=FailureReason.UNREACHABLE,
+                message="the target has no detection to plan from",
+            )
+            return None, (miss,)
+        pose = hsr.base_pose()
+        surface = target_surface("auto", target, hsr.spec)
+        kept, reasons = applicable(self._approaches, detection, surface, pose.yaw_rad)
+        results: list[tuple[ApproachPrediction, GraspPlan | None]] = []
+        for spec in kept:
+            results.append(self._plan_one(spec, target, surface))
+        order = {spec.name: k for k, spec in enumerate(self._approaches)}
+        results.sort(
+            key=lambda r: (
+                not r[0].feasible,
+                order[r[0].approach],
+                -(r[0].min_clearance_m if not math.isnan(r[0].min_clearance_m) else 0),
+            )
+        )
+        ranking = [r[0] for r in results]
+        for name, why in reasons.items():
+            ranking.append(
+                ApproachPrediction(
+                    approach=name,
+                    feasible=False,
+                    failure=None,
+                    message=f"does not apply: {why}",
+                )
+            )
+        usable = [r for r in results if r[1] is not None]
+        best = None
+        if results and results[0][0].feasible:
+            best = results[0][1]
+        elif not self.params.enforce and usable:
+            best = usable[0][1]
+        ranked = tuple(ranking)
+        if best is not None:
+            best = GraspPlan(
+                target=best.target,
+                approach=best.approach,
+                orientation_world=best.orientation_world,
+                grasp_point_world=best.grasp_point_world,
+                approach_point_world=best.approach_point_world,
+                pregrasp=best.pregrasp,
+                pregrasp_name=best.pregrasp_name,
+                base_world=best.base_world,
+                primitive=best.primitive,
+                path_world=best.path_world,
+                ranking=ranked,
+            )
+        return best, ranked
+
+    def _plan_one(
+        self, spec: ApproachSpec, target: Target, surface: str
+    ) -> tuple[ApproachPrediction, GraspPlan | None]:
+        p = self.params
+        hsr = self.robot.hsr
+        detection = target.detection
+        assert detection is not None
+        pose = hsr.base_pose()
+        base_xy = np.array([pose.x_m, pose.y_m])
+        rotation = grasp_rotation(spec, detection, pose.yaw_rad)
+        grasp = grasp_point(spec, detection, base_xy)
+        axis = rotation[:, 2]
+        approach = grasp - spec.offset_m * axis
+        forward = np.array([math.cos(pose.yaw_rad), math.sin(pose.yaw_rad), 0.0])
+        pre_hand = approach - spec.pregrasp_back_m * forward
+        pre_hand[2] += spec.pregrasp_up_m
+        primitive = spec.primitive_for(surface)
+        assert primitive is not None  # applicable() checked it
+
+        def fail(
+            reason: FailureReason,
+            message: str,
+            clearance: float = math.nan,
+            at: str = "",
+        ) -> tuple[ApproachPrediction, GraspPlan | None]:
+            # With a pregrasp and a path, the plan exists and can still be run
+            # (``enforce: false``, to measure the prediction against the outcome).
+            made = None
+            if "waypoints" in scope:
+                made = GraspPlan(
+                    target=target,
+                    approach=spec,
+                    orientation_world=rotation,
+                    grasp_point_world=scope["grasp"],
+                    approach_point_world=scope["approach"],
+                    pregrasp=scope["pregrasp"],
+                    pregrasp_name=scope["pregrasp_name"],
+                    base_world=scope["base_goal"],
+                    primitive=primitive,
+                    path_world=scope["waypoints"],
+                )
+            return (
+                ApproachPrediction(
+                    approach=spec.name,
+                    feasible=False,
+                    failure=reason,
+                    message=message,
+                    min_clearance_m=clearance,
+                    closest=at,
+                ),
+                made,
+            )
+
+        scope: dict[str, Any] = {}
+
+        # 2. The pregrasp: arm only, the base where alignment left it.
+        now = dict(hsr.joint_state().positions)
+        now.update(
+            dict(zip(BASE_JOINTS, (pose.x_m, pose.y_m, pose.yaw_rad), strict=True))
+        )
+        # The fingers open, as they are on the approach.
+        now[GRIPPER_JOINT] = hsr.spec.gripper.angle_for_width(p.open_width_m)
+        reach = self.robot.server.reach_check
+        base_goal, now = self._place_base(spec, target, now, approach, rotation)
+        pregrasp: dict[str, float] | None = None
+        pregrasp_name: str | None = None
+        found = None
+        # Highest first: a hand well above the approach point swings in clear. Of
+        # the solutions from the seeds, the one farthest from the joint limits.
+        for up in (spec.pregrasp_up_m, 0.5 * spec.pregrasp_up_m, 0.0):
+            hand = pre_hand + np.array([0.0, 0.0, up - spec.pregrasp_up_m])
+            best_room = -math.inf
+            for seed in ({}, *_PREGRASP_SEEDS.get(spec.orientation.value, ())):
+                found = reach.check(
+                    {**now, **seed},
+                    hand,
+                    orientation_world=rotation,
+                    use_base=False,
+                    tolerance_m=p.tolerance_m,
+                )
+                if not (
+                    found.reachable and self._holds(found.positions, now, rotation)
+                ):
+                    continue
+                candidate = {j: float(found.positions[j]) for j in ARM_JOINTS}
+                room = self._room(candidate)
+                if room > best_room:
+                    pregrasp, best_room = candidate, room
+            if pregrasp is not None and best_room > p.limit_margin:
+                break
+            pregrasp = None
+        if pregrasp is not None:
+            start_positions = {**now, **pregrasp}
+        elif (fallback := spec.pregrasp_for(surface)) is not None:
+            pregrasp_name = fallback
+            start_positions = {**now, **dict(hsr.configuration(fallback))}
+        else:
+            assert found is not None
+            return fail(
+                FailureReason.UNREACHABLE,
+                f"no pregrasp: the hand cannot reach {np.round(pre_hand, 3).tolist()} "
+                f"or below it in the approach's orientation "
+                f"(error {found.error_m * 100:.1f} cm)",
+            )
+        kin = self.robot.kinematics
+        start_hand = kin.frame_pose(GRASP_SITE, kin.configuration(start_positions))[
+            :3, 3
+        ]
+
+        # 3. The primitive from the pregrasp hand to the approach point, in the base
+        # frame frozen now, then the straight move in.
+        base_rot = rotation_z(pose.yaw_rad)
+        base_t = np.array([pose.x_m, pose.y_m, 0.0])
+        dmp = self.robot.library.primitive(primitive).subset(("x", "y", "z"))
+        distance = float(np.linalg.norm(approach - start_hand))
+        duration = max(p.min_approach_s, distance / p.approach_speed_mps)
+        rollout = dmp.rollout(
+            base_rot.T @ (start_hand - base_t),
+            base_rot.T @ (approach - base_t),
+            duration,
+            duration / (p.samples - 1),
+        )
+        path = (base_rot @ rollout.y.T).T + base_t
+        insert = np.linspace(approach, grasp, p.insert_samples)[1:]
+        waypoints = np.vstack([path, insert])
+        n_primitive = len(path)
+        scope.update(
+            grasp=grasp,
+            approach=approach,
+            pregrasp=pregrasp,
+            pregrasp_name=pregrasp_name,
+            base_goal=base_goal,
+            waypoints=waypoints,
+        )
+
+        # 4-5. Kinematics and the sweep along the path.
+        obstacles = self._obstacles(target, detection, forward)
+        state = dict(start_positions)
+        worst = (math.inf, "")
+        sigma_high = self.robot.server.params.sigma_high
+        for k, point in enumerate(waypoints):
+            # As the server moves: the arm alone, the base joining only where the
+            # arm is stretched (its smallest singular value below sigma_h).
+            step = reach.check(
+                state,
+                point,
+                orientation_world=rotation,
+                use_base=False,
+                tolerance_m=p.tolerance_m,
+            )
+            if not step.reachable and self._sigma_min(state) < sigma_high:
+                step = reach.check(
+                    state,
+                    point,
+                    orientation_world=rotation,
+                    use_base=True,
+                    tolerance_m=p.tolerance_m,
+                )
+            share = 100.0 * k / (len(waypoints) - 1)
+            if not step.reachable:
+                return fail(
+                    FailureReason.UNREACHABLE,
+                    f"the path leaves the robot's reach at {share:.0f}% "
+                    f"({np.round(point, 3).tolist()}, "
+                    f"error {step.error_m * 100:.1f} cm)",
+                )
+            state.update(step.positions)
+            pinned = self._at_limit(state)
+            if pinned is not None:
+                return fail(
+                    FailureReason.UNREACHABLE,
+                    f"the path needs {pinned} at its limit at {share:.0f}% "
+                    f"({np.round(point, 3).tolist()})",
+                )
+            inserting = k >= n_primitive - 1
+            skip = [f"{g}/object" for g in _FINGER_GEOMS] if inserting else []
+            for c in self._collision.clearances(state, obstacles, skip=skip):
+                margin = (
+                    p.table_margin_m if c.obstacle == "table" else p.object_margin_m
+                )
+                if c.distance_m < worst[0]:
+                    worst = (c.distance_m, f"{c.geom}/{c.obstacle}")
+                if c.distance_m < margin:
+                    return fail(
+                        FailureReason.PREDICTED_COLLISION,
+                        f"{c.geom} meets the {c.obstacle} at {share:.0f}% of the path "
+                        f"(clearance {c.distance_m * 100:.1f} cm)",
+                        c.distance_m,
+                        f"{c.geom}/{c.obstacle}",
+                    )
+        # 6. Closing: the parallelogram fingers swing forward along the approach
+        # axis as they close on the object; raise the grasp until they clear the
+        # table, within the object's height.
+        closed = dict(state)
+        width = width_across_fingers(spec, detection, pose.yaw_rad)
+        closed[GRIPPER_JOINT] = hsr.spec.gripper.angle_for_width(max(width, 0.0))
+        table_only = [ob for ob in obstacles if ob.name == "table"]
+        fingers = [g for g in self._collision.geom_names if g not in _FINGER_GEOMS]
+        tips = min(
+            c.distance_m
+            for c in self._collision.clearances(closed, table_only, skip=fingers)
+        )
+        if tips < p.table_margin_m:
+            rise = p.table_margin_m - tips + 0.002
+            top = detection.table_height_m + float(detection.box.size_m[2])
+            if grasp[2] + rise > top - 0.005:
+                return fail(
+                    FailureReason.PREDICTED_COLLISION,
+                    f"the closing fingers meet the table (clearance "
+                    f"{tips * 100:.1f} cm) and the object is too low to grasp higher",
+                    tips,
+                    "fingers/table",
+                )
+            grasp = grasp + np.array([0.0, 0.0, rise])
+            approach = approach + np.array([0.0, 0.0, rise])
+            waypoints = np.vstack(
+                [path, np.linspace(approach, grasp, p.insert_samples)[1:]]
+            )
+        prediction = ApproachPrediction(
+            approach=spec.name,
+            feasible=True,
+            failure=None,
+            message=f"clear by {worst[0] * 100:.1f} cm ({worst[1]})",
+            min_clearance_m=worst[0],
+            closest=worst[1],
+        )
+        plan = GraspPlan(
+            target=target,
+            approach=spec,
+            orientation_world=rotation,
+            grasp_point_world=grasp,
+            approach_point_world=approach,
+            pregrasp=pregrasp,
+            pregrasp_name=pregrasp_name,
+            base_world=base_goal,
+            primitive=primitive,
+            path_world=waypoints,
+        )
+        return prediction, plan
+
+    def _sigma_min(self, positions: Mapping[str, float]) -> float:
+        """The arm's smallest position singular value at ``positions``."""
+        kin = self.robot.kinematics
+        jac = kin.frame_jacobian(GRASP_SITE, kin.configuration(positions), ARM_JOINTS)
+        return float(np.linalg.svd(jac[:3], compute_uv=False)[-1])
+
+    def _place_base(
+        self,
+        spec: ApproachSpec,
+        target: Target,
+        now: dict[str, float],
+        approach: FloatArray,
+        rotation: FloatArray,
+    ) -> tuple[tuple[float, float, float] | None, dict[str, float]]:
+        """Where the base should stand for the arm to reach the approach point.
+
+        The whole-body reach check (base x-y free) from the approach's seeds; the
+        base never comes nearer the seen edge than ``min_edge_distance_m``, never
+        turns, and stays where it is when the move would be small.
+        """
+        p = self.params
+        reach = self.robot.server.reach_check
+        best: Mapping[str, float] | None = None
+        best_room = -math.inf
+        for seed in ({}, *_PREGRASP_SEEDS.get(spec.orientation.value, ())):
+            found = reach.check(
+                {**now, **seed},
+                approach,
+                orientation_world=rotation,
+                use_base=True,
+                tolerance_m=p.tolerance_m,
+            )
+            if not (found.reachable and self._holds(found.positions, now, rotation)):
+                continue
+            room = self._room({**now, **found.positions})
+            if room > best_room:
+                best, best_room = found.positions, room
+        if best is None:
+            return None, now
+        yaw = now[BASE_JOINTS[2]]
+        heading = np.array([math.cos(yaw), math.sin(yaw)])
+        xy = np.array([best[BASE_JOINTS[0]], best[BASE_JOINTS[1]]])
+        if target.near_edge_world is not None:
+            edge = float(heading @ (np.asarray(target.near_edge_world[:2]) - xy))
+            if edge < p.min_edge_distance_m:
+                xy = xy - (p.min_edge_distance_m - edge) * heading
+        here = np.array([now[BASE_JOINTS[0]], now[BASE_JOINTS[1]]])
+        if float(np.linalg.norm(xy - here)) < p.min_base_move_m:
+            return None, now
+        moved = dict(now)
+        moved[BASE_JOINTS[0]], moved[BASE_JOINTS[1]] = float(xy[0]), float(xy[1])
+        return (float(xy[0]), float(xy[1]), yaw), moved
+
+    def _room(self, positions: Mapping[str, float]) -> float:
+        """The smallest distance of an arm joint from a limit (share of its range)."""
+        hsr = self.robot.hsr
+        room = math.inf
+        for joint in ARM_JOINTS:
+            low, high = hsr.joint_limits(joint)
+            if math.isfinite(low) and math.isfinite(high):
+                q = positions[joint]
+                room = min(room, (q - low) / (high - low), (high - q) / (high - low))
+        return room
+
+    def _at_limit(self, positions: Mapping[str, float]) -> str | None:
+        """The first arm joint within ``limit_margin`` of its range's ends, if any."""
+        hsr = self.robot.hsr
+        for joint in ARM_JOINTS:
+            low, high = hsr.joint_limits(joint)
+            if not (math.isfinite(low) and math.isfinite(high)):
+                continue
+            margin = self.params.limit_margin * (high - low)
+            if not low + margin <= positions[joint] <= high - margin:
+                return joint
+        return None
+
+    def _holds(
+        self,
+        positions: Mapping[str, float],
+        now: Mapping[str, float],
+        rotation: FloatArray,
+    ) -> bool:
+        kin = self.robot.kinematics
+        T = kin.frame_pose(GRASP_SITE, kin.configuration({**now, **positions}))
+        angle = float(np.linalg.norm(rotation_error(rotation, T[:3, :3])))
+        return math.degrees(angle) <= self.params.orientation_tolerance_deg
+
+    def _obstacles(
+        self, target: Target, detection: object, forward: FloatArray
+    ) -> list[Obstacle]:
+        """The perceived table top (a slab from the near edge) and the object's box."""
+        p = self.params
+        from world.perception import Detection
+
+        assert isinstance(detection, Detection)
+        top = target.table_height_m
+        thickness = 0.03
+        edge = (
+            np.asarray(target.near_edge_world, dtype=np.float64)
+            if target.near_edge_world is not None
+            else np.asarray(detection.box.center_world) - 0.15 * forward
+        )
+        yaw = math.atan2(forward[1], forward[0])
+        centre = edge + 0.5 * p.table_depth_m * forward
+        centre = np.array([centre[0], centre[1], top - 0.5 * thickness])
+        table = box_obstacle(
+            "table", centre, np.array([p.table_depth_m, 2.0, thickness]), yaw
+        )
+        box = detection.box
+        obj = box_obstacle(
+            "object",
+            np.asarray(box.center_world),
+            np.asarray(box.size_m),
+            float(box.yaw_rad),
+        )
+        return [table, obj]

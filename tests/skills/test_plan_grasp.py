@@ -1,0 +1,38 @@
+"""``plan_grasp`` on the real simulation: a chosen approach grasps, a predicted
+failure ends the pick-up before the arm moves."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from executive.trial import TrialRequest, run_trial
+from executive.trial.record import TrialRecord
+
+TASK = (
+    Path(__file__).resolve().parents[2] / "configs" / "tasks" / "grasp_approaches.yaml"
+)
+
+
+def _trial(scene: str, obj: str, seed: int) -> TrialRecord:
+    return run_trial(TrialRequest(task=TASK, scene=scene, object=obj, seed=seed))
+
+
+def test_the_planned_sideways_approach_grasps_the_mug_on_the_coffee_table() -> None:
+    record = _trial("coffee_table", "mug", 101)
+    assert record.status == "success", record.failure
+    assert record.referee.success, record.referee
+
+
+def test_a_predicted_failure_ends_the_pick_up_before_the_arm_moves() -> None:
+    # The sponge is too low for the sideways grasp and too narrow a target for the
+    # rim; the top-down pregrasp is out of the palm-down hand's reach at this table.
+    record = _trial("dining_table", "sponge", 101)
+    failure = record.failure
+    assert failure is not None
+    assert failure.node == "pick_up/plan_grasp", failure
+    assert failure.reason in ("unreachable", "predicted_collision"), failure
+    assert "sideways: does not apply" in failure.message
+    assert "top_down:" in failure.message
+    # Nothing touched the table: the arm never left the alignment pose.
+    assert record.referee.max_table_force_N in (None, 0.0)
+    assert record.paths.planned == ()  # no hand motion was sent
