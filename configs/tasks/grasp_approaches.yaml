@@ -8,6 +8,8 @@
 #   lucy run configs/tasks/grasp_approaches.yaml --scene dining_table --object sponge --seed 101
 name: grasp_approaches
 description: Detect, align, plan the grasp approach, pregrasp, grasp, retreat
+args:
+  enforce: true   # false: run the best-ranked plan even when a failure is predicted
 success: held
 root:
   sequence: pick_up
@@ -21,7 +23,9 @@ root:
           skill: detect
     - skill: align
     - skill: plan_grasp
-      params: {approaches: [sideways, top_down, rim]}   # in order of preference
+      params:
+        approaches: [sideways, top_down, rim]   # in order of preference
+        enforce: "{enforce}"
     - skill: pregrasp
     - skill: grasp
     - skill: retreat

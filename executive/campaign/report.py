@@ -29,6 +29,7 @@ from executive.campaign.agreement import (
     grasp_agreement,
 )
 from executive.campaign.compare import PairedComparison, compare_campaigns
+from executive.campaign.planning import planning_lines
 from executive.campaign.plots import (
     TableLayout,
     plot_difference,
@@ -499,6 +500,7 @@ def write_report(
     lines += provenance_lines(out_dir, finished(results))
     lines += _reason_lines(cells, lay)
     lines += _agreement_lines(results)
+    lines += planning_lines(results)
     lines += _time_lines(results)
     lines += _lost_lines(results, out_dir)
     if against is not None:
