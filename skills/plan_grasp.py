@@ -117,7 +117,7 @@ class PlanGraspParams:
             orientation this well [deg].
         tolerance_m: reach tolerance of the pregrasp and the waypoints [m].
         open_width_m: the finger opening on the approach, as ``grasp`` opens [m].
-        limit_margin: a waypoint that needs an arm joint within this share of its
+        limit_margin: a waypoint that needs the lift within this share of its
             range of a limit is unreachable: the servo would push on its stop [-].
         min_edge_distance_m: a base placed for the approach stays at least this
             far behind the table's seen near edge (as ``align`` keeps it) [m].
@@ -681,9 +681,14 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         return room
 
     def _at_limit(self, positions: Mapping[str, float]) -> str | None:
-        """The first arm joint within ``limit_margin`` of its range's ends, if any."""
+        """The lift, if within ``limit_margin`` of its range's ends.
+
+        Only the lift: pushed on its stop it carries the arm's weight there, and
+        its effort trips the safety stop; the rotary joints' limits (the arm
+        straight up, the wrist bent fully) are reached harmlessly.
+        """
         hsr = self.robot.hsr
-        for joint in ARM_JOINTS:
+        for joint in ("arm_lift_joint",):
             low, high = hsr.joint_limits(joint)
             if not (math.isfinite(low) and math.isfinite(high)):
                 continue

@@ -8,7 +8,9 @@ description: >-
 orientation: sideways
 when:
   min_height_m: 0.03          # lower objects: the hand would meet the table
-  max_width_m: 0.125          # the opening is 0.137 m
+  # No width limit: the grasp point is on the near side of what is seen (eq. 8),
+  # and the fingers close on that part of a wide object (the baseline grasps the
+  # bowl by its near wall).
 primitives: {high: grasp_dining, low: grasp_coffee}
 offset_m: 0.10
 grasp_point: visible_centroid

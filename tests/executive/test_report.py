@@ -248,3 +248,58 @@ def test_provenance_without_and_with_a_manifest(tmp_path: Path) -> None:
     (tmp_path / "campaign.json").write_text("{not json")
     with pytest.raises(InputError, match=r"campaign\.json: not a campaign manifest"):
         write_report(tmp_path)
+
+
+def _planned(
+    i: int, *, ok: bool, predicted: str | None, approach: str = "sideways"
+) -> TrialRecord:
+    record = _record(
+        "mug",
+        "dining_table",
+        i,
+        ok=ok,
+        robot=None if ok else "slip",
+        ref=None if ok else "slip",
+    )
+    plan = {"approach": approach, "primitive": "p", "predicted_failure": predicted}
+    return dataclasses.replace(record, grasp_plan=plan)
+
+
+def test_planning_predictions_against_outcomes(tmp_path: Path) -> None:
+    from executive.campaign.planning import planning_stats
+
+    refused = _record(
+        "mug", "dining_table", 9, ok=False, robot="unreachable", ref="not_grasped"
+    )
+    refused = dataclasses.replace(
+        refused,
+        failure=dataclasses.replace(refused.failure, node="pick_up/plan_grasp"),
+    )
+    records = [
+        _planned(0, ok=False, predicted="predicted_collision"),  # true positive
+        _planned(1, ok=False, predicted="unreachable", approach="top_down"),  # TP
+        _planned(2, ok=True, predicted="predicted_collision"),  # false positive
+        _planned(3, ok=False, predicted=None),  # false negative
+        _planned(4, ok=True, predicted=None),  # true negative
+        _planned(5, ok=True, predicted=None),  # true negative
+        refused,
+        _record("mug", "dining_table", 7, ok=True, robot=None, ref=None),  # no plan
+    ]
+    stats = planning_stats(records)
+    assert stats is not None
+    assert (stats.true_positive, stats.false_positive) == (2, 1)
+    assert (stats.false_negative, stats.true_negative) == (1, 2)
+    assert stats.precision == pytest.approx(2 / 3)
+    assert stats.recall == pytest.approx(2 / 3)
+    assert stats.planned == 7
+    assert stats.approaches == {"sideways": 5, "top_down": 1}
+    assert stats.refused == {"unreachable": 1}
+    _write(tmp_path, records)
+    text = write_report(tmp_path).read_text()
+    assert "| predicted to fail | 2 | 1 |" in text
+    assert "Precision of the predicted failures 0.67, recall 0.67" in text
+    # A campaign without planning has no such section.
+    plain = tmp_path / "plain"
+    plain.mkdir()
+    _write(plain, [_record("mug", "dining_table", 0, ok=True, robot=None, ref=None)])
+    assert "Grasp planning" not in write_report(plain).read_text()

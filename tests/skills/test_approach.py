@@ -11,6 +11,7 @@ import pytest
 from common.errors import ConfigError, UnknownNameError
 from skills.approach import (
     SIDEWAYS_GRASP_IN_BASE,
+    Applicability,
     ApproachSpec,
     GraspPointRule,
     Orientation,
@@ -137,18 +138,23 @@ def test_what_applies_follows_what_was_seen() -> None:
     assert "cm high" in why["sideways"]
     bowl = _seen((0.16, 0.16, 0.06))
     kept, why = applicable(specs, bowl, "high", 0.0)
-    assert [s.name for s in kept] == ["rim"]
-    assert "across the fingers" in why["sideways"]
+    assert [s.name for s in kept] == ["sideways", "rim"]  # its near wall, or the rim
+    assert "across the fingers" in why["top_down"]
     mug = _seen((0.09, 0.08, 0.10))
     kept, _ = applicable(specs, mug, "low", 0.0)
     assert [s.name for s in kept] == ["sideways", "top_down"]
 
 
-def test_a_box_turned_sideways_is_too_wide_for_the_sideways_grasp() -> None:
-    spec = load_approach("sideways")
+def test_a_box_turned_across_is_too_wide_for_a_width_limit() -> None:
+    spec = ApproachSpec(
+        name="narrow",
+        orientation=Orientation.SIDEWAYS,
+        primitives={"any": "p"},  # type: ignore[dict-item]
+        when=Applicability(max_width_m=0.125),
+    )
     cookies = _seen((0.20, 0.05, 0.15), yaw=0.0)  # long side across the robot's view
     kept, why = applicable([spec], cookies, "high", math.pi / 2)
-    assert not kept and "across the fingers" in why["sideways"]
+    assert not kept and "across the fingers" in why["narrow"]
     kept, _ = applicable([spec], cookies, "high", 0.0)  # narrow side facing
     assert kept
 
