@@ -84,7 +84,7 @@ _PREGRASP_SEEDS: dict[str, tuple[dict[str, float], ...]] = {
     ),
 }
 
-#: The finger geoms: an object that fits the opening sits between them at the end.
+#: The finger geoms: the closing check asks where they end up.
 _FINGER_GEOMS = (
     "hand_l_proximal_phalanx",
     "hand_l_distal_phalanx",
@@ -109,8 +109,8 @@ class PlanGraspParams:
         insert_samples: waypoints checked along the straight move [-].
         table_margin_m: a robot geom closer than this to the perceived table top is
             a predicted collision [m].
-        object_margin_m: ... closer than this to the object's box (the fingers
-            excepted on the straight move, where they straddle it) [m].
+        object_margin_m: ... closer than this to the object's box, on the
+            primitive's part of the path (the straight move in ends at it) [m].
         table_depth_m: the perceived table top reaches this far from its seen near
             edge [m].
         orientation_tolerance_deg: the pregrasp must hold the approach's
@@ -550,8 +550,12 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
                     f"the path needs {pinned} at its limit at {share:.0f}% "
                     f"({np.round(point, 3).tolist()})",
                 )
+            # On the straight move in the hand is meant to be at the object: the
+            # fitted box is a hull (a bowl's hollow, the space around a handle), so
+            # only the primitive's part of the path is checked against it.
             inserting = k >= n_primitive - 1
-            skip = [f"{g}/object" for g in _FINGER_GEOMS] if inserting else []
+            geoms = self._collision.geom_names
+            skip = [f"{g}/object" for g in geoms] if inserting else []
             for c in self._collision.clearances(state, obstacles, skip=skip):
                 margin = (
                     p.table_margin_m if c.obstacle == "table" else p.object_margin_m
