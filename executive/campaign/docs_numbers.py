@@ -18,7 +18,8 @@ on a lighter touch of the furniture, without furniture contact, missed), wall
 time per trial and the trials with whole-body motion.
 ``paired`` gives, per pair ``A:B``, the exact McNemar test on the same seeds;
 ``reasons`` per campaign and surface the referee's failure reasons and the robot's
-safety stops.
+safety stops; ``planning`` per campaign what ``plan_grasp`` predicted against what
+happened.
 
 ``python -m executive.campaign.docs_numbers`` rewrites the blocks of
 docs/campaigns.md; ``--check`` exits 1 when they differ from the results (the test
@@ -44,6 +45,7 @@ from executive.campaign.agreement import (
     stopped,
 )
 from executive.campaign.compare import compare_campaigns
+from executive.campaign.planning import planning_stats
 from executive.campaign.provenance import read_manifest
 from executive.campaign.report import summarise, wilson_interval
 from executive.campaign.results import TrialResult, read_results, results_file
@@ -169,8 +171,39 @@ def _reasons(root: Path, names: Sequence[str]) -> str:
     return "\n".join(rows) + "\n"
 
 
+def _planning(root: Path, names: Sequence[str]) -> str:
+    """Per campaign: what plan_grasp predicted against what happened."""
+    rows = [
+        "| campaign | planned | approaches run | ended before moving | predicted fail: "
+        "failed / succeeded | predicted feasible: failed / succeeded | precision "
+        "| recall |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    for name in names:
+        stats = planning_stats(_records(root, name))
+        if stats is None:
+            rows.append(f"| `{name}` | 0 | - | - | - | - | - | - |")
+            continue
+        run = ", ".join(f"{a} x{n}" for a, n in stats.approaches.most_common())
+        refused = ", ".join(f"{r} x{n}" for r, n in stats.refused.most_common())
+        precision = "-" if stats.precision is None else f"{stats.precision:.2f}"
+        recall = "-" if stats.recall is None else f"{stats.recall:.2f}"
+        rows.append(
+            f"| `{name}` | {stats.planned} | {run or '-'} | {refused or 'none'} "
+            f"| {stats.true_positive} / {stats.false_positive} "
+            f"| {stats.false_negative} / {stats.true_negative} | {precision} "
+            f"| {recall} |"
+        )
+    return "\n".join(rows) + "\n"
+
+
 _REASONS = ("collision", "slip", "not_grasped")
-_KINDS = {"table": _table, "paired": _paired, "reasons": _reasons}
+_KINDS = {
+    "table": _table,
+    "paired": _paired,
+    "reasons": _reasons,
+    "planning": _planning,
+}
 
 
 def render(text: str, root: Path = RESULTS) -> str:

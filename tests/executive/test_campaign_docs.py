@@ -17,7 +17,7 @@ def _blocks(text: str) -> list[tuple[str, str]]:
 
 def test_the_docs_carry_every_kind_of_block_on_committed_results() -> None:
     blocks = _blocks(DOCS.read_text(encoding="utf-8"))
-    assert {kind for kind, _ in blocks} == {"table", "paired", "reasons"}
+    assert {kind for kind, _ in blocks} == {"table", "paired", "reasons", "planning"}
     for _kind, what in blocks:
         for name in re.split(r"[\s:]+", what.strip()):
             assert (RESULTS / name).is_dir(), f"docs/results/{name} is not committed"
@@ -43,5 +43,7 @@ def test_a_number_edited_by_hand_is_caught(tmp_path: Path) -> None:
 
 
 def test_an_unknown_block_kind_names_the_valid_ones() -> None:
-    with pytest.raises(ValueError, match="valid choices: table, paired, reasons"):
+    with pytest.raises(
+        ValueError, match="valid choices: table, paired, reasons, planning"
+    ):
         render("<!-- numbers: tabel table1_lucy -->\n<!-- end numbers -->")
