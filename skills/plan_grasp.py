@@ -56,6 +56,7 @@ from skills.skill import Skill
 from skills.steps import Step, StepStatus
 from skills.surface import target_surface
 from skills.target import Target
+from world.perception import Detection
 from world.robot.collision import Obstacle, RobotCollision, box_obstacle
 from world.robot.names import ARM_JOINTS, BASE_JOINTS, GRASP_SITE, GRIPPER_JOINT
 from world.rotations import rotation_error, rotation_z
@@ -83,6 +84,9 @@ _PREGRASP_SEEDS: dict[str, tuple[dict[str, float], ...]] = {
         {"arm_lift_joint": 0.4, "arm_flex_joint": -1.2, "wrist_flex_joint": -1.2},
     ),
 }
+
+#: Thickness of the perceived table top as an obstacle [m].
+_SLAB_M = 0.03
 
 #: The finger geoms: the closing check asks where they end up.
 _FINGER_GEOMS = (
@@ -442,43 +446,26 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         base_goal, now = self._place_base(spec, target, now, approach, rotation)
         pregrasp: dict[str, float] | None = None
         pregrasp_name: str | None = None
-        found = None
+        error_m = math.inf
         # Highest first: a hand well above the approach point swings in clear. Of
         # the solutions from the seeds, the one farthest from the joint limits.
         for up in (spec.pregrasp_up_m, 0.5 * spec.pregrasp_up_m, 0.0):
             hand = pre_hand + np.array([0.0, 0.0, up - spec.pregrasp_up_m])
-            best_room = -math.inf
-            for seed in ({}, *_PREGRASP_SEEDS.get(spec.orientation.value, ())):
-                found = reach.check(
-                    {**now, **seed},
-                    hand,
-                    orientation_world=rotation,
-                    use_base=False,
-                    tolerance_m=p.tolerance_m,
-                )
-                if not (
-                    found.reachable and self._holds(found.positions, now, rotation)
-                ):
-                    continue
-                candidate = {j: float(found.positions[j]) for j in ARM_JOINTS}
-                room = self._room(candidate)
-                if room > best_room:
-                    pregrasp, best_room = candidate, room
-            if pregrasp is not None and best_room > p.limit_margin:
+            found, room, error_m = self._best_reach(spec, now, hand, rotation, False)
+            if found is not None and room > p.limit_margin:
+                pregrasp = {j: float(found[j]) for j in ARM_JOINTS}
                 break
-            pregrasp = None
         if pregrasp is not None:
             start_positions = {**now, **pregrasp}
         elif (fallback := spec.pregrasp_for(surface)) is not None:
             pregrasp_name = fallback
             start_positions = {**now, **dict(hsr.configuration(fallback))}
         else:
-            assert found is not None
             return fail(
                 FailureReason.UNREACHABLE,
                 f"no pregrasp: the hand cannot reach {np.round(pre_hand, 3).tolist()} "
                 f"or below it in the approach's orientation "
-                f"(error {found.error_m * 100:.1f} cm)",
+                f"(error {error_m * 100:.1f} cm)",
             )
         kin = self.robot.kinematics
         start_hand = kin.frame_pose(GRASP_SITE, kin.configuration(start_positions))[
@@ -641,22 +628,7 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         turns, and stays where it is when the move would be small.
         """
         p = self.params
-        reach = self.robot.server.reach_check
-        best: Mapping[str, float] | None = None
-        best_room = -math.inf
-        for seed in ({}, *_PREGRASP_SEEDS.get(spec.orientation.value, ())):
-            found = reach.check(
-                {**now, **seed},
-                approach,
-                orientation_world=rotation,
-                use_base=True,
-                tolerance_m=p.tolerance_m,
-            )
-            if not (found.reachable and self._holds(found.positions, now, rotation)):
-                continue
-            room = self._room({**now, **found.positions})
-            if room > best_room:
-                best, best_room = found.positions, room
+        best, _room, _error = self._best_reach(spec, now, approach, rotation, True)
         if best is None:
             return None, now
         yaw = now[BASE_JOINTS[2]]
@@ -672,6 +644,41 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         moved = dict(now)
         moved[BASE_JOINTS[0]], moved[BASE_JOINTS[1]] = float(xy[0]), float(xy[1])
         return (float(xy[0]), float(xy[1]), yaw), moved
+
+    def _best_reach(
+        self,
+        spec: ApproachSpec,
+        now: Mapping[str, float],
+        point: FloatArray,
+        rotation: FloatArray,
+        use_base: bool,
+    ) -> tuple[Mapping[str, float] | None, float, float]:
+        """The reach check from the current pose and the approach's seeds.
+
+        Returns:
+            The solution that reaches ``point`` in ``rotation`` farthest from the
+            joint limits (``None``: none does), its room (:meth:`_room`), and the
+            last search's position error [m].
+        """
+        reach = self.robot.server.reach_check
+        best: Mapping[str, float] | None = None
+        best_room = -math.inf
+        error_m = math.inf
+        for seed in ({}, *_PREGRASP_SEEDS.get(spec.orientation.value, ())):
+            found = reach.check(
+                {**now, **seed},
+                point,
+                orientation_world=rotation,
+                use_base=use_base,
+                tolerance_m=self.params.tolerance_m,
+            )
+            error_m = found.error_m
+            if not (found.reachable and self._holds(found.positions, now, rotation)):
+                continue
+            room = self._room({**now, **found.positions})
+            if room > best_room:
+                best, best_room = found.positions, room
+        return best, best_room, error_m
 
     def _room(self, positions: Mapping[str, float]) -> float:
         """The smallest distance of an arm joint from a limit (share of its range)."""
@@ -713,15 +720,17 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         return math.degrees(angle) <= self.params.orientation_tolerance_deg
 
     def _obstacles(
-        self, target: Target, detection: object, forward: FloatArray
+        self, target: Target, detection: Detection, forward: FloatArray
     ) -> list[Obstacle]:
-        """The perceived table top (a slab from the near edge) and the object's box."""
-        p = self.params
-        from world.perception import Detection
+        """The perceived table top (a slab from the near edge) and the object's box.
 
-        assert isinstance(detection, Detection)
+        The slab is ``_SLAB_M`` thick below the detected top, ``table_depth_m`` deep
+        from the seen near edge (or from 15 cm before the object when the edge was
+        not seen) and 2 m wide: the robot sees the top, not the table's extent.
+        """
+        p = self.params
         top = target.table_height_m
-        thickness = 0.03
+        thickness = _SLAB_M
         edge = (
             np.asarray(target.near_edge_world, dtype=np.float64)
             if target.near_edge_world is not None
