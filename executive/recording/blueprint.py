@@ -96,6 +96,7 @@ TREE_STRUCTURE = "tree/structure"
 EVENTS = "events"
 EVENTS_TREE = "events/tree"
 EVENTS_FAILURES = "events/failures"
+EVENTS_PLAN = "events/plan"
 
 #: How long the 3-D view keeps drawing a contact [s]: one tick at 10 Hz, so a
 #: collision sampled between ticks (at the control rate) is still drawn at the tick

@@ -28,6 +28,7 @@ from executive.recording.blueprint import (
     CAMERA_DEPTH,
     CAMERA_OVERVIEW,
     CAMERA_RGB,
+    EVENTS_PLAN,
     PLOT_HAND,
     PLOT_JOINTS,
     PLOT_WHOLEBODY,
@@ -37,7 +38,8 @@ from executive.recording.columns import ColumnBuffer
 from executive.recording.motion_trace import MotionTrace
 from executive.recording.run_recording import RunRecording
 from executive.runner import RunResult, RunStart, TickRecord
-from skills.keys import TARGET_POSE
+from skills.keys import GRASP_PLAN, TARGET_POSE
+from skills.plan_grasp import GraspPlan
 from skills.target import Target
 from world import HSR, Sim
 from world.robot.names import ARM_JOINTS, HEAD_JOINTS
@@ -46,6 +48,8 @@ from world.wholebody.params import WholeBodyParams
 __all__ = ("WorldRecorder",)
 
 _PLANNED_RGB = (80, 160, 255)
+#: The grasp plan's checked path (plan_grasp), before anything moves.
+_PLAN_RGB = (255, 200, 40)
 _EXECUTED_RGB = (255, 140, 0)
 _BASE_RGB = (120, 200, 120)
 #: Axis colours of the hand path plot: planned light, executed dark, per axis.
@@ -93,11 +97,16 @@ class WorldRecorder:
         self._blackboard.register_key(
             key="target", access=Access.READ, remap_to="/" + TARGET_POSE
         )
+        self._blackboard.register_key(
+            key="plan", access=Access.READ, remap_to="/" + GRASP_PLAN
+        )
+        self._plan: GraspPlan | None = None
 
     def on_start(self, start: RunStart) -> None:
         """Name the series and log the starting state."""
         self._base = []
         self._target = None
+        self._plan = None
         self._rec.stream.log(
             f"{WORLD}/base/position",
             rr.Points3D.from_fields(colors=_BASE_RGB, radii=0.02),
@@ -129,6 +138,15 @@ class WorldRecorder:
             if isinstance(target, Target) and target is not self._target:
                 self._target = target
                 self._log_target(target, record.sim_time_s)
+        if self._blackboard.exists("plan"):
+            plan = self._blackboard.get("plan")
+            if (
+                isinstance(plan, GraspPlan)
+                and plan is not self._plan
+                and plan.target is self._target
+            ):
+                self._plan = plan
+                self._log_plan(plan)
 
     def on_finish(self, result: RunResult) -> None:
         """Log the paths as 3-D lines and, after a failure, what the cameras see."""
@@ -147,6 +165,23 @@ class WorldRecorder:
             )
         if result.failure is not None:
             self._log_cameras()
+
+    def _log_plan(self, plan: GraspPlan) -> None:
+        """The chosen approach's checked path and grasp point, and the ranking."""
+        self._rec.path3d(f"{WORLD}/plan/path", plan.path_world, color=_PLAN_RGB)
+        self._rec.stream.log(
+            f"{WORLD}/plan/grasp_point",
+            rr.Points3D([plan.grasp_point_world], colors=[_PLAN_RGB], radii=0.012),
+        )
+        lines = [f"plan: {plan.approach.name} ({plan.primitive})"]
+        for p in plan.ranking:
+            verdict = (
+                "feasible"
+                if p.feasible
+                else (p.failure.value if p.failure is not None else "not applicable")
+            )
+            lines.append(f"{p.approach}: {verdict}: {p.message}")
+        self._rec.text(EVENTS_PLAN, "\n".join(lines))
 
     def _log_motion(self) -> None:
         low, high = self._sigmas

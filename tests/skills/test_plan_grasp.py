@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from executive.recording.reader import RecordingReader
 from executive.trial import TrialRequest, run_trial
 from executive.trial.record import TrialRecord
 
@@ -17,10 +18,23 @@ def _trial(scene: str, obj: str, seed: int) -> TrialRecord:
     return run_trial(TrialRequest(task=TASK, scene=scene, object=obj, seed=seed))
 
 
-def test_the_planned_sideways_approach_grasps_the_mug_on_the_coffee_table() -> None:
-    record = _trial("coffee_table", "mug", 101)
+def test_the_planned_sideways_approach_grasps_the_mug_on_the_coffee_table(
+    tmp_path: Path,
+) -> None:
+    rrd = tmp_path / "trial.rrd"
+    record = run_trial(
+        TrialRequest(task=TASK, scene="coffee_table", object="mug", seed=101, rrd=rrd)
+    )
     assert record.status == "success", record.failure
     assert record.referee.success, record.referee
+    plan = record.grasp_plan
+    assert plan is not None and plan["approach"] == "sideways"
+    assert plan["predicted_failure"] is None
+    # The recording shows the plan: its checked path and the ranking.
+    reader = RecordingReader(rrd)
+    ranking = " ".join(t.text for t in reader.texts("events/plan"))
+    assert "plan: sideways" in ranking and "top_down:" in ranking
+    assert "world/plan/path" in reader.entities_under("world/plan")
 
 
 def test_a_predicted_failure_ends_the_pick_up_before_the_arm_moves() -> None:
