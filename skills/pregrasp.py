@@ -91,13 +91,8 @@ class Pregrasp(SequencedSkill[PregraspParams]):
                 steps.append(GoalStep(f"to {via}", self._goal_for(via)))
             if plan.pregrasp is not None:
                 label = f"pregrasp_{plan.approach.name}"
-                goal = ArmConfigurationGoal(
-                    positions=dict(plan.pregrasp),
-                    name=label,
-                    tolerance=p.tolerance_rad,
-                    timeout_s=p.timeout_s,
-                )
-                steps.append(GoalStep(f"to {label}", lambda: goal))
+                goal = self._goal_for(label, dict(plan.pregrasp))
+                steps.append(GoalStep(f"to {label}", goal))
             else:
                 assert plan.pregrasp_name is not None
                 name = plan.pregrasp_name
@@ -106,13 +101,17 @@ class Pregrasp(SequencedSkill[PregraspParams]):
         names = (name,) if via is None else (via, name)
         return tuple(GoalStep(f"to {n}", self._goal_for(n)) for n in names)
 
-    def _goal_for(self, name: str) -> Callable[[], ArmConfigurationGoal]:
+    def _goal_for(
+        self, name: str, positions: dict[str, float] | None = None
+    ) -> Callable[[], ArmConfigurationGoal]:
+        """The goal to the robot file's configuration ``name``, or to ``positions``."""
         hsr = self.robot.hsr
-        positions = {
-            j: v
-            for j, v in hsr.configuration(name).items()
-            if j in hsr.commandable_joints
-        }
+        if positions is None:
+            positions = {
+                j: v
+                for j, v in hsr.configuration(name).items()
+                if j in hsr.commandable_joints
+            }
         goal = ArmConfigurationGoal(
             positions=positions,
             name=name,

@@ -45,7 +45,7 @@ from executive.campaign.agreement import (
     stopped,
 )
 from executive.campaign.compare import compare_campaigns
-from executive.campaign.planning import planning_stats
+from executive.campaign.planning import format_share, planning_stats
 from executive.campaign.provenance import read_manifest
 from executive.campaign.report import summarise, wilson_interval
 from executive.campaign.results import TrialResult, read_results, results_file
@@ -186,8 +186,7 @@ def _planning(root: Path, names: Sequence[str]) -> str:
             continue
         run = ", ".join(f"{a} x{n}" for a, n in stats.approaches.most_common())
         refused = ", ".join(f"{r} x{n}" for r, n in stats.refused.most_common())
-        precision = "-" if stats.precision is None else f"{stats.precision:.2f}"
-        recall = "-" if stats.recall is None else f"{stats.recall:.2f}"
+        precision, recall = format_share(stats.precision), format_share(stats.recall)
         rows.append(
             f"| `{name}` | {stats.planned} | {run or '-'} | {refused or 'none'} "
             f"| {stats.true_positive} / {stats.false_positive} "

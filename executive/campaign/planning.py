@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from executive.campaign.agreement import finished
 from executive.campaign.results import TrialResult
 
-__all__ = ("PlanningStats", "planning_lines", "planning_stats")
+__all__ = ("PlanningStats", "format_share", "planning_lines", "planning_stats")
 
 _PLANNER = "plan_grasp"
 
@@ -99,7 +99,8 @@ def planning_stats(results: Sequence[TrialResult]) -> PlanningStats | None:
     )
 
 
-def _share(value: float | None) -> str:
+def format_share(value: float | None) -> str:
+    """A precision or recall with two decimals, ``-`` when undefined."""
     return "-" if value is None else f"{value:.2f}"
 
 
@@ -122,8 +123,8 @@ def planning_lines(results: Sequence[TrialResult]) -> list[str]:
         f"| predicted to fail | {stats.true_positive} | {stats.false_positive} |",
         f"| predicted feasible | {stats.false_negative} | {stats.true_negative} |",
         "",
-        f"Precision of the predicted failures {_share(stats.precision)}, recall "
-        f"{_share(stats.recall)} (over the plans that ran; a plan predicted to fail "
-        "runs only with `enforce: false`).",
+        f"Precision of the predicted failures {format_share(stats.precision)}, "
+        f"recall {format_share(stats.recall)} (over the plans that ran; a plan "
+        "predicted to fail runs only with `enforce: false`).",
         "",
     ]
