@@ -24,8 +24,9 @@ from common.timing import whole_steps
 from common.yaml_spec import SPEC_CONFIG
 from executive.errors import LockstepError, RunnerError, TickPeriodError
 from executive.trees.failures import find_failure, fresh_failures
+from executive.trees.nodes.recover import Recover
 from skills.context import SkillContext
-from skills.failure import Failure, FailureReason, node_path
+from skills.failure import Failure, FailureReason, RecoveryAttempt, node_path
 
 __all__ = (
     "RunObserver",
@@ -126,6 +127,8 @@ class TickRecord:
             :attr:`RunStart.node_paths`.
         tip: path of the deepest RUNNING node, or ``None``.
         failures: the typed failures recorded on this tick, recovered or not.
+        recoveries: the recoveries (``recover`` nodes) that started or ended on
+            this tick, as they stand after it.
     """
 
     tick: int
@@ -133,6 +136,7 @@ class TickRecord:
     statuses: tuple[Status, ...]
     tip: str | None
     failures: tuple[Failure, ...]
+    recoveries: tuple[RecoveryAttempt, ...] = ()
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -170,6 +174,8 @@ class RunResult:
         tick_period_s: sim time between ticks [s].
         node_paths: every node's path, parents before children.
         history: one record per tick.
+        recoveries: every recovery a ``recover`` node ran, in the order they
+            started (``skills.failure.RecoveryAttempt``).
     """
 
     status: Status
@@ -183,6 +189,7 @@ class RunResult:
     tick_period_s: float
     node_paths: tuple[str, ...]
     history: tuple[TickRecord, ...]
+    recoveries: tuple[RecoveryAttempt, ...] = ()
 
     @property
     def succeeded(self) -> bool:
@@ -213,7 +220,7 @@ class RunResult:
             ``status`` ("success"/"failure"), ``failure`` (``reason``, ``node``,
             ``sim_time``, ``message``) or ``None``, ``failures_seen``,
             ``budget_exhausted``, ``sim_time_s``, ``wall_time_s``, ``ticks``,
-            ``tick_period_s``.
+            ``tick_period_s``, ``recoveries``.
         """
         return {
             "status": self.status.value.lower(),
@@ -224,6 +231,7 @@ class RunResult:
             "wall_time_s": self.wall_time_s,
             "ticks": self.ticks,
             "tick_period_s": self.tick_period_s,
+            "recoveries": [r.as_json() for r in self.recoveries],
         }
 
 
@@ -307,6 +315,7 @@ class Runner:
         self._check_clock()
         self._reset_blackboard(nodes)
         paths = tuple(node_path(node) for node in nodes)
+        recovering = [node for node in nodes if isinstance(node, Recover)]
         start_s = self._sim.time_s
         start = RunStart(
             root=self._root,
@@ -337,6 +346,12 @@ class Runner:
             fresh = fresh_failures(nodes, now_s)
             seen.extend(fresh)
             tip = self._root.tip()
+            changed = tuple(
+                entry
+                for node in recovering
+                for entry in node.log
+                if now_s in (entry.started_s, entry.ended_s)
+            )
             record = TickRecord(
                 tick=tick,
                 sim_time_s=now_s,
@@ -345,6 +360,7 @@ class Runner:
                 if tip is None or tip.status != Status.RUNNING
                 else node_path(tip),
                 failures=fresh,
+                recoveries=changed,
             )
             history.append(record)
             for observer in self._observers:
@@ -366,6 +382,10 @@ class Runner:
                 raise LockstepError(expected_s, self._sim.time_s)
             tick += 1
         wall_time_s = time.perf_counter() - wall_start
+        recoveries = sorted(
+            (entry for node in recovering for entry in node.log),
+            key=lambda entry: entry.started_s,
+        )
 
         result = RunResult(
             status=status,
@@ -379,6 +399,7 @@ class Runner:
             tick_period_s=period_s,
             node_paths=paths,
             history=tuple(history),
+            recoveries=tuple(recoveries),
         )
         for observer in self._observers:
             observer.on_finish(result)

@@ -15,6 +15,7 @@ from __future__ import annotations
 import re
 
 __all__ = (
+    "FAILURE",
     "GRASP_PLAN",
     "GRASP_WIDTH",
     "KEY_PATTERN",
@@ -33,6 +34,10 @@ TARGET_POSE = "target_pose"
 GRASP_PLAN = "grasp_plan"
 #: The gripper opening measured once the grasp closed [m] (written by grasp).
 GRASP_WIDTH = "grasp_width"
+#: The latest typed failure of the run (a ``skills.failure.Failure``): every
+#: skill writes it when it fails, the ``timeout`` decorator too; ``failed_with``
+#: and ``recover`` read it.
+FAILURE = "failure"
 #: Where to put the held object down (written by place_target, read by place).
 PLACE_TARGET = "place_target"
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 import typing
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from types import MappingProxyType
 from typing import Any, ClassVar, Generic, TypeVar, final
 
@@ -26,8 +26,8 @@ from skills.errors import (
     SkillSetupError,
     UnknownPortError,
 )
-from skills.failure import Failure, FailureReason, node_path
-from skills.keys import is_valid_key
+from skills.failure import Fact, Failure, FailureReason, node_path
+from skills.keys import FAILURE, is_valid_key
 
 __all__ = ("NoParams", "Skill")
 
@@ -36,6 +36,8 @@ T = TypeVar("T")
 
 #: Methods a skill must not override: py_trees and this base own them.
 _SEALED = ("tick", "tick_once", "stop", "setup", "fail", "read", "write")
+#: The blackboard client's name for the failure key (not a declared port).
+_FAILURE_PORT = "_failure"
 
 
 @dataclasses.dataclass(frozen=True, slots=True, kw_only=True)
@@ -170,8 +172,14 @@ class Skill(py_trees.behaviour.Behaviour, Generic[P]):
             self._blackboard.register_key(
                 key=port, access=Access.WRITE, remap_to="/" + key
             )
+        # Every skill reports its failures on the blackboard too (keys.FAILURE),
+        # so a tree can branch on why something failed (failed_with, recover).
+        self._blackboard.register_key(
+            key=_FAILURE_PORT, access=Access.WRITE, remap_to="/" + FAILURE
+        )
         self._context: SkillContext | None = None
         self._failure: Failure | None = None
+        self._entries = 0
 
     # ------------------------------------------------------------------ setup
 
@@ -225,15 +233,30 @@ class Skill(py_trees.behaviour.Behaviour, Generic[P]):
 
     # -------------------------------------------------------------- failures
 
+    def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
+        """py_trees' tick, counting the entries (the attempt a failure reports)."""
+        if self.status != Status.RUNNING:
+            self._entries += 1
+        yield from super().tick()
+
     @final
-    def fail(self, reason: FailureReason, message: str) -> Status:
+    def fail(
+        self,
+        reason: FailureReason,
+        message: str,
+        facts: Mapping[str, Fact] | None = None,
+    ) -> Status:
         """Record a typed failure; return its result from ``update``.
 
-        Use as ``return self.fail(FailureReason.MISSED_GRASP, "opening 0.001 m")``.
+        Use as ``return self.fail(FailureReason.MISSED_GRASP, "opening 0.001 m",
+        {"opening_m": 0.001})``. The failure is also written to the blackboard
+        key :data:`skills.keys.FAILURE`, where ``failed_with`` and ``recover``
+        read it.
 
         Args:
             reason: why the skill failed.
             message: the measured facts, one sentence.
+            facts: the same facts as values, units in the names.
 
         Returns:
             ``Status.FAILURE``.
@@ -243,7 +266,10 @@ class Skill(py_trees.behaviour.Behaviour, Generic[P]):
             node=node_path(self),
             sim_time_s=self.context.clock.now(),
             message=message,
+            facts=dict(facts or {}),
+            attempt=max(self._entries, 1),
         )
+        self._blackboard.set(_FAILURE_PORT, self._failure, overwrite=True)
         self.feedback_message = f"{reason.value}: {message}"
         return Status.FAILURE
 

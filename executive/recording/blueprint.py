@@ -46,6 +46,7 @@ __all__ = (
     "CONTACT_WINDOW_S",
     "EVENTS",
     "EVENTS_FAILURES",
+    "EVENTS_RECOVERY",
     "EVENTS_TREE",
     "OBJECT_TRUE",
     "PLOTS",
@@ -97,6 +98,7 @@ EVENTS = "events"
 EVENTS_TREE = "events/tree"
 EVENTS_FAILURES = "events/failures"
 EVENTS_PLAN = "events/plan"
+EVENTS_RECOVERY = "events/recovery"
 
 #: How long the 3-D view keeps drawing a contact [s]: one tick at 10 Hz, so a
 #: collision sampled between ticks (at the control rate) is still drawn at the tick

@@ -23,6 +23,7 @@ from py_trees.common import Status
 
 from executive.recording.blueprint import (
     EVENTS_FAILURES,
+    EVENTS_RECOVERY,
     EVENTS_TREE,
     TREE_LANES,
     TREE_STATUS,
@@ -139,6 +140,27 @@ class TreeRecorder:
                 f"{failure.reason.value} at {failure.node}: {failure.message}",
                 level="WARN",
             )
+        for attempt in record.recoveries:
+            if attempt.started_s == record.sim_time_s:
+                self._recording.text(
+                    EVENTS_RECOVERY,
+                    f"recovery {attempt.attempt} of {attempt.recover}: "
+                    f"{attempt.reason.value} at {attempt.failed_node} -> running "
+                    f"{attempt.branch}",
+                    level="WARN",
+                )
+            if attempt.ended_s == record.sim_time_s:
+                ended = (
+                    f" ({attempt.branch_failure.value})"
+                    if attempt.branch_failure is not None
+                    else ""
+                )
+                self._recording.text(
+                    EVENTS_RECOVERY,
+                    f"recovery {attempt.attempt} of {attempt.recover} "
+                    f"{attempt.outcome}{ended} after {attempt.duration_s:.1f} s",
+                    level="INFO" if attempt.outcome == "helped" else "WARN",
+                )
 
     def on_finish(self, result: RunResult) -> None:
         """Log the result as an event and next to the tree."""
@@ -158,5 +180,7 @@ class TreeRecorder:
             f"{TREE_STRUCTURE}/result",
             f"# Result\n\n{text}\n\n{result.ticks} ticks, "
             f"{result.wall_time_s:.3f} s of wall time, "
-            f"{len(result.failures_seen)} typed failure(s) seen.\n",
+            f"{len(result.failures_seen)} typed failure(s) seen, "
+            f"{len(result.recoveries)} recovery(ies) run "
+            f"({sum(r.outcome == 'helped' for r in result.recoveries)} helped).\n",
         )

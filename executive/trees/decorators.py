@@ -10,11 +10,12 @@ from __future__ import annotations
 from typing import Any
 
 import py_trees
-from py_trees.common import Status
+from py_trees.common import Access, Status
 
 from executive.errors import RunnerError
 from skills.context import Clock, SkillContext
 from skills.failure import Failure, FailureReason, node_path
+from skills.keys import FAILURE
 
 __all__ = ("SimTimeout",)
 
@@ -56,6 +57,10 @@ class SimTimeout(py_trees.decorators.Decorator):
         self._clock: Clock | None = None
         self._deadline_s = 0.0
         self._failure: Failure | None = None
+        self._blackboard = self.attach_blackboard_client(name=name)
+        self._blackboard.register_key(
+            key="failure", access=Access.WRITE, remap_to="/" + FAILURE
+        )
 
     def setup(self, **kwargs: Any) -> None:
         """Take the clock from the run's context.
@@ -98,7 +103,9 @@ class SimTimeout(py_trees.decorators.Decorator):
                     f"{child.name!r} still running {self.duration_s:g} s of sim "
                     f"time after entry (was running {running!r})"
                 ),
+                facts={"duration_s": self.duration_s, "running": running},
             )
+            self._blackboard.set("failure", self._failure, overwrite=True)
             self.feedback_message = f"timeout: {self._failure.message}"
             return Status.FAILURE
         if child.status == Status.RUNNING:

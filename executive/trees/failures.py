@@ -11,6 +11,8 @@ After every tick the runner asks two questions of the tree:
   ``current_child`` (the child that decided its status) and each decorator's
   child; the deepest typed failure on that chain wins. A failure recovered by a
   retry or a selector is not on that chain, so it never becomes the run's failure.
+  A ``recover`` node that gave up is the exception: its failure (the original
+  one, with the history of the recoveries tried) is the cause.
 
 A node that fails without a typed reason (an inverter over a success, a stock
 py_trees behaviour) yields reason ``unspecified`` at the deepest failed node.
@@ -53,12 +55,15 @@ def typed_failure(node: Behaviour, now_s: float) -> Failure | None:
 def fresh_failures(nodes: Iterable[Behaviour], now_s: float) -> tuple[Failure, ...]:
     """Return every typed failure recorded on this tick, in the order given.
 
+    A ``recover`` node that gives up restates a failure already seen (with its
+    history); that restatement is not a new failure and is left out.
+
     Args:
         nodes: the tree's nodes.
         now_s: this tick's sim time [s].
     """
     found = (typed_failure(node, now_s) for node in nodes)
-    return tuple(f for f in found if f is not None)
+    return tuple(f for f in found if f is not None and not f.history)
 
 
 def failure_chain(root: Behaviour) -> tuple[Behaviour, ...]:
@@ -93,6 +98,12 @@ def find_failure(root: Behaviour, now_s: float) -> Failure | None:
     chain = failure_chain(root)
     if not chain:
         return None
+    for node in chain:
+        # A recover node that gave up speaks for everything below it: its
+        # failure is the original one with the history of what was tried.
+        failure = typed_failure(node, now_s)
+        if failure is not None and failure.history:
+            return failure
     for node in reversed(chain):
         failure = typed_failure(node, now_s)
         if failure is not None:

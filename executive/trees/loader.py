@@ -31,12 +31,14 @@ from executive.errors import (
 )
 from executive.trees.args import ARG_NAME_PATTERN, ArgValue, plain_scalar
 from executive.trees.nodes.context import ParseContext, check_keys, check_name
+from executive.trees.nodes.decorator import DecoratorKind, DecoratorSpec
 from executive.trees.nodes.kind import Location, NodeKinds, NodeSpec
 from executive.trees.nodes.registry import BUILTIN_NODE_KINDS, INCLUDE
 from executive.trees.nodes.skill import SkillSpec
 from executive.trees.registry import SkillRegistry
 from executive.trees.spec import TreeSpec, iter_nodes
 from executive.trees.success import SUCCESS_CRITERIA, Held, SuccessCriterion
+from skills.keys import FAILURE
 
 __all__ = (
     "NODE_KINDS",
@@ -103,9 +105,11 @@ def validate_data_flow(spec: TreeSpec, *, provided_keys: Iterable[str] = ()) -> 
     """Check that every blackboard key some node reads is written somewhere.
 
     The check is static: it does not follow the order of ticks, only that a
-    writer exists in the tree (or the run provides the key). Only skills touch
-    the blackboard (STYLE principle 8), so only skill leaves are read; the walk
-    reaches them under every node kind.
+    writer exists in the tree (or the run provides the key). Skills read their
+    input ports and write their output ports and the failure key
+    (:data:`skills.keys.FAILURE`); other node kinds declare what they touch with
+    ``reads`` / ``writes`` on their spec (``failed_with``, ``recover``,
+    ``timeout``).
 
     Args:
         spec: the tree.
@@ -117,19 +121,32 @@ def validate_data_flow(spec: TreeSpec, *, provided_keys: Iterable[str] = ()) -> 
     nodes = list(iter_nodes(spec.root))
     written = set(provided_keys)
     for _, node in nodes:
-        if isinstance(node, SkillSpec):
-            written.update(node.outputs.values())
+        written.update(_writes(node))
     for path, node in nodes:
-        if isinstance(node, SkillSpec):
-            for key in node.inputs.values():
-                if key not in written and key not in node.optional_inputs:
-                    raise UnwrittenKeyError(
-                        key,
-                        reader=path,
-                        written=written,
-                        source=node.where.source,
-                        line=node.where.line,
-                    )
+        optional = node.optional_inputs if isinstance(node, SkillSpec) else ()
+        for key in _reads(node):
+            if key not in written and key not in optional:
+                raise UnwrittenKeyError(
+                    key,
+                    reader=path,
+                    written=written,
+                    source=node.where.source,
+                    line=node.where.line,
+                )
+
+
+def _reads(node: NodeSpec) -> tuple[str, ...]:
+    if isinstance(node, SkillSpec):
+        return tuple(node.inputs.values())
+    return tuple(getattr(node, "reads", ()))
+
+
+def _writes(node: NodeSpec) -> tuple[str, ...]:
+    if isinstance(node, SkillSpec):
+        return (*node.outputs.values(), FAILURE)
+    if isinstance(node, DecoratorSpec) and node.kind == DecoratorKind.TIMEOUT:
+        return (FAILURE,)
+    return tuple(getattr(node, "writes", ()))
 
 
 @dataclasses.dataclass(frozen=True, slots=True, kw_only=True)

@@ -20,7 +20,7 @@ from common.version import __version__, source_commit
 from executive.recording.motion_trace import MotionPaths
 from executive.trees.args import ArgValue
 from executive.trial.request import Faults, TrialRequest
-from skills.failure import Failure, FailureReason
+from skills.failure import Failure, RecoveryAttempt
 
 __all__ = (
     "DetectionCheck",
@@ -42,12 +42,7 @@ def failure_from_json(data: Mapping[str, Any]) -> Failure:
     Args:
         data: ``{"reason", "node", "sim_time", "message"}``.
     """
-    return Failure(
-        reason=FailureReason(data["reason"]),
-        node=str(data["node"]),
-        sim_time_s=float(data["sim_time"]),
-        message=str(data["message"]),
-    )
+    return Failure.from_json(data)
 
 
 def _vector(values: Sequence[float]) -> tuple[float, ...]:
@@ -242,6 +237,8 @@ class TrialRecord:
         grasp_plan: the grasp plan the robot acted on (``plan_grasp``: the chosen
             approach, its predicted failure, every approach's prediction), or
             ``None`` without planning.
+        recoveries: every recovery a ``recover`` node ran (the failure it
+            answered, the branch, sim times, whether it helped).
         provenance: the Lucy version and commit that ran the trial.
     """
 
@@ -271,6 +268,7 @@ class TrialRecord:
     tick_rate_hz: float = 10.0
     library: str | None = None
     grasp_plan: Mapping[str, Any] | None = None
+    recoveries: tuple[RecoveryAttempt, ...] = ()
     provenance: Provenance = field(default_factory=Provenance.here)
 
     #: Keys that hold wall times: they differ between runs of the same trial.
@@ -325,6 +323,11 @@ class TrialRecord:
             "library": self.library,
             **(
                 {} if self.grasp_plan is None else {"grasp_plan": dict(self.grasp_plan)}
+            ),
+            **(
+                {"recoveries": [r.as_json() for r in self.recoveries]}
+                if self.recoveries
+                else {}
             ),
             "provenance": self.provenance.to_json(),
         }
@@ -406,6 +409,9 @@ class TrialRecord:
             tick_rate_hz=float(data.get("tick_rate_hz", 10.0)),
             library=None if data.get("library") is None else str(data["library"]),
             grasp_plan=data.get("grasp_plan"),
+            recoveries=tuple(
+                RecoveryAttempt.from_json(r) for r in data.get("recoveries", ())
+            ),
             provenance=Provenance.from_json(data.get("provenance")),
         )
 

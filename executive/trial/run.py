@@ -159,6 +159,7 @@ def run_trial(
         status="success" if result.succeeded else "failure",
         failure=result.failure,
         failures_seen=result.failures_seen,
+        recoveries=result.recoveries,
         referee=verdict,
         sim_time_s=round(result.sim_time_s, 3),
         wall_time_s=round(time.perf_counter() - wall_start, 3),

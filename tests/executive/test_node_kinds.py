@@ -39,7 +39,7 @@ from executive.trees import (
     load_tree,
     node_kinds,
 )
-from executive.trees.nodes import DecoratorNodeKind, NoSettings
+from executive.trees.nodes import DecoratorNodeKind, FailedWith, NoSettings, Recover
 from skills import node_path
 from tests.executive.stubs import STUBS, Write
 from tests.skills.fakes import FakeClock, make_context
@@ -104,6 +104,12 @@ ROUND_TRIPS: dict[str, tuple[str, type[Behaviour]]] = {
         py_trees.decorators.FailureIsSuccess,
     ),
     "skill": ("skill: write\nparams: {value: 2.0}", Write),
+    "recover": (
+        f"recover: {{attempts: 2}}\nchild: {LEAF}\n"
+        f"on: [{{failed_with: [slip], do: {LEAF}}}]",
+        Recover,
+    ),
+    "failed_with": ("failed_with: [slip, missed_grasp]", FailedWith),
 }
 
 
@@ -122,7 +128,8 @@ def test_each_kind_parses_and_builds(tmp_path: Path, kind: str) -> None:
     text, behaviour = ROUND_TRIPS[kind]
     node = textwrap.indent(text, "  ")
     path = write(tmp_path, "t.yaml", f"name: t\nroot:\n{node}\n")
-    spec = load_tree(path, registry=STUBS)
+    # a lone failed_with reads the failure key no node of its tree writes
+    spec = load_tree(path, registry=STUBS, provided_keys=("failure",))
     node_kind = BUILTIN_NODE_KINDS[kind]
     assert isinstance(spec.root, node_kind.spec_type)
     assert spec.root.kind == kind

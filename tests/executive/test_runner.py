@@ -182,6 +182,7 @@ def test_json_result(tmp_path: Path) -> None:
         "wall_time_s",
         "ticks",
         "tick_period_s",
+        "recoveries",
     }
 
 

@@ -361,7 +361,7 @@ CASES = [
         UnwrittenKeyError,
         7,
         "target_pose",
-        ("pose",),
+        ("failure", "pose"),
         id="unwritten-key",
     ),
     pytest.param(

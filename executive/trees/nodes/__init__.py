@@ -6,7 +6,9 @@ gets), ``registry`` (:data:`BUILTIN_NODE_KINDS`, :func:`node_kinds`),
 ``composite`` and ``decorator`` (what the composites and the decorators share),
 and one module per kind: ``sequence``, ``selector``, ``parallel``, ``retry``,
 ``timeout``, ``repeat``, ``until_success``, ``inverter``, ``failure_is_success``,
-``skill``. docs/trees.md, "Adding a node kind", says how to add one.
+``skill``, ``recover`` and ``failed_with`` (acting on why a node failed; the reasons
+they name are parsed in ``reasons``). docs/trees.md, "Adding a node kind", says
+how to add one.
 """
 
 from executive.trees.nodes.context import ParseContext
@@ -17,6 +19,7 @@ from executive.trees.nodes.decorator import (
     DecoratorSpec,
     NoSettings,
 )
+from executive.trees.nodes.failed_with import FailedWith, FailedWithKind, FailedWithSpec
 from executive.trees.nodes.failure_is_success import FailureIsSuccessKind
 from executive.trees.nodes.inverter import InverterKind
 from executive.trees.nodes.kind import (
@@ -31,6 +34,13 @@ from executive.trees.nodes.parallel import (
     ParallelKind,
     ParallelPolicyKind,
     ParallelSpec,
+)
+from executive.trees.nodes.recover import (
+    Recover,
+    RecoverKind,
+    RecoverSettings,
+    RecoverSpec,
+    RecoveryBranchSpec,
 )
 from executive.trees.nodes.registry import BUILTIN_NODE_KINDS, INCLUDE, node_kinds
 from executive.trees.nodes.repeat import RepeatKind, RepeatSettings
@@ -50,6 +60,9 @@ __all__ = (
     "DecoratorNodeKind",
     "DecoratorSettings",
     "DecoratorSpec",
+    "FailedWith",
+    "FailedWithKind",
+    "FailedWithSpec",
     "FailureIsSuccessKind",
     "InverterKind",
     "Location",
@@ -61,6 +74,11 @@ __all__ = (
     "ParallelPolicyKind",
     "ParallelSpec",
     "ParseContext",
+    "Recover",
+    "RecoverKind",
+    "RecoverSettings",
+    "RecoverSpec",
+    "RecoveryBranchSpec",
     "RepeatKind",
     "RepeatSettings",
     "RetryKind",

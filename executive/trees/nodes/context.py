@@ -29,7 +29,13 @@ from executive.trees.args import ArgValue, plain_scalar, substitute, substitute_
 from executive.trees.nodes.kind import NAME_PATTERN, Location, NodeSpec
 from executive.trees.registry import SkillRegistry
 
-__all__ = ("DUPLICATE_SUFFIX", "ParseContext", "check_keys", "check_name")
+__all__ = (
+    "DUPLICATE_SUFFIX",
+    "ParseContext",
+    "check_keys",
+    "check_name",
+    "unique_names",
+)
 
 T = TypeVar("T")
 
@@ -181,7 +187,7 @@ class ParseContext:
             self.node(item, line_of(value, (index,)))
             for index, item in enumerate(value)
         ]
-        return _unique_names(parsed)
+        return unique_names(parsed)
 
     def scalar(self, parent: Any, key: str | int) -> Any:
         """Return ``parent[key]`` with arguments substituted (``None`` if absent).
@@ -329,7 +335,12 @@ class ParseContext:
             ) from exc
 
 
-def _unique_names(children: list[NodeSpec]) -> tuple[NodeSpec, ...]:
+def unique_names(children: Sequence[NodeSpec]) -> tuple[NodeSpec, ...]:
+    """Number siblings of one name: the second ``retreat`` becomes ``retreat#2``.
+
+    Args:
+        children: sibling specs, in order.
+    """
     seen: dict[str, int] = {}
     unique: list[NodeSpec] = []
     for child in children:

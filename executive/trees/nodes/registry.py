@@ -12,10 +12,12 @@ from __future__ import annotations
 from types import MappingProxyType
 from typing import Any
 
+from executive.trees.nodes.failed_with import FailedWithKind
 from executive.trees.nodes.failure_is_success import FailureIsSuccessKind
 from executive.trees.nodes.inverter import InverterKind
 from executive.trees.nodes.kind import NodeKind, NodeKinds
 from executive.trees.nodes.parallel import ParallelKind
+from executive.trees.nodes.recover import RecoverKind
 from executive.trees.nodes.repeat import RepeatKind
 from executive.trees.nodes.retry import RetryKind
 from executive.trees.nodes.selector import SelectorKind
@@ -67,4 +69,6 @@ BUILTIN_NODE_KINDS: NodeKinds = node_kinds(
     InverterKind(),
     FailureIsSuccessKind(),
     SkillKind(),
+    RecoverKind(),
+    FailedWithKind(),
 )
