@@ -130,6 +130,10 @@ class PlanGraspParams:
         enforce: fail before moving when no approach is feasible; ``False`` runs
             the best-ranked planned approach anyway and only records the
             prediction (to measure the prediction against what happens).
+        prefer_untried: rank feasible approaches not yet chosen in this run
+            (the previous plan on the blackboard lists them) before those
+            already tried: a recovery grasps "with the next approach", and falls
+            back to a tried one only when no other is feasible.
     """
 
     __pydantic_config__ = SPEC_CONFIG
@@ -148,6 +152,7 @@ class PlanGraspParams:
     min_edge_distance_m: float = 0.40
     min_base_move_m: float = 0.02
     enforce: bool = True
+    prefer_untried: bool = False
 
     def __post_init__(self) -> None:
         """Validate ranges."""
@@ -201,6 +206,8 @@ class GraspPlan:
         path_world: the planned grasp-point path (primitive, then the straight
             move), (n, 3) [m], for the recording.
         ranking: every approach's prediction, the chosen one first.
+        tried: the approaches chosen by this and earlier plans of the run, in
+            order (this plan's last).
     """
 
     target: Target
@@ -214,6 +221,7 @@ class GraspPlan:
     primitive: str
     path_world: FloatArray
     ranking: tuple[ApproachPrediction, ...] = field(default_factory=tuple)
+    tried: tuple[str, ...] = ()
 
     def summary(self) -> dict[str, object]:
         """The plan as plain data, for the trial record."""
@@ -340,9 +348,12 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         for spec in kept:
             results.append(self._plan_one(spec, target, surface))
         order = {spec.name: k for k, spec in enumerate(self._approaches)}
+        tried = self.read("plan", GraspPlan).tried if self.has("plan") else ()
+        avoid = set(tried) if self.params.prefer_untried else set()
         results.sort(
             key=lambda r: (
                 not r[0].feasible,
+                r[0].approach in avoid,
                 order[r[0].approach],
                 -(r[0].min_clearance_m if not math.isnan(r[0].min_clearance_m) else 0),
             )
@@ -377,6 +388,7 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
                 primitive=best.primitive,
                 path_world=best.path_world,
                 ranking=ranked,
+                tried=(*tried, best.approach.name),
             )
         return best, ranked
 

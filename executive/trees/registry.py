@@ -109,12 +109,12 @@ def default_registry() -> SkillRegistry:
 
     Returns:
         A new registry: detect, align, plan_grasp, pregrasp, grasp, retreat,
-        place_target, place and the condition object_held.
+        place_target, place, hold_steady and the condition object_held.
     """
     from skills.align import Align
     from skills.detect import Detect
     from skills.grasp import Grasp
-    from skills.object_held import ObjectHeld
+    from skills.object_held import HoldSteady, ObjectHeld
     from skills.place import Place
     from skills.place_target import PlaceTarget
     from skills.plan_grasp import PlanGrasp
@@ -130,6 +130,7 @@ def default_registry() -> SkillRegistry:
             "grasp": Grasp,
             "retreat": Retreat,
             "object_held": ObjectHeld,
+            "hold_steady": HoldSteady,
             "place_target": PlaceTarget,
             "place": Place,
         }
