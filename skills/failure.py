@@ -182,17 +182,21 @@ class Failure:
         """Return the JSON form used in run results.
 
         Returns:
-            ``{"reason", "node", "sim_time", "message", "facts", "attempt"}``
-            with plain types, and ``"history"`` when there is one.
+            ``{"reason", "node", "sim_time", "message"}`` with plain types, plus
+            ``"facts"`` when there are any, ``"attempt"`` after the first and
+            ``"history"`` when there is one (so records written before these
+            were kept read and compare as before).
         """
         data: dict[str, Any] = {
             "reason": self.reason.value,
             "node": self.node,
             "sim_time": self.sim_time_s,
             "message": self.message,
-            "facts": dict(self.facts),
-            "attempt": self.attempt,
         }
+        if self.facts:
+            data["facts"] = dict(self.facts)
+        if self.attempt != 1:
+            data["attempt"] = self.attempt
         if self.history:
             data["history"] = [h.as_json() for h in self.history]
         return data

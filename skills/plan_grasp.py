@@ -49,8 +49,8 @@ from skills.approach import (
 )
 from skills.context import RobotHandles
 from skills.errors import SkillSetupError
-from skills.failure import FailureReason
-from skills.keys import GRASP_PLAN, TARGET_POSE
+from skills.failure import Failure, FailureReason
+from skills.keys import FAILURE, GRASP_PLAN, TARGET_POSE
 from skills.sequenced import SequencedSkill
 from skills.skill import Skill
 from skills.steps import Step, StepStatus
@@ -99,6 +99,10 @@ _FINGER_GEOMS = (
 )
 
 
+#: A raised grasp point stays at least this far below the object's top [m].
+_TOP_KEEP_M = 0.02
+
+
 @dataclass(frozen=True, slots=True, kw_only=True)
 class PlanGraspParams:
     """Parameters of ``plan_grasp``.
@@ -130,6 +134,13 @@ class PlanGraspParams:
         enforce: fail before moving when no approach is feasible; ``False`` runs
             the best-ranked planned approach anyway and only records the
             prediction (to measure the prediction against what happens).
+        felt_obstacle_m: after a collision (the latest failure on the
+            blackboard), a cube this wide around where the hand was when the
+            wrist felt it is an obstacle too: what the camera did not see (a
+            glass shelf) but the arm touched (0: off) [m].
+        raise_grasp_m: raise the grasp point by this much, keeping it at least
+            2 cm below the object's top: more room under the hand and the forearm
+            (a recovery after a collision) [m].
         prefer_untried: rank feasible approaches not yet chosen in this run
             (the previous plan on the blackboard lists them) before those
             already tried: a recovery grasps "with the next approach", and falls
@@ -152,12 +163,16 @@ class PlanGraspParams:
     min_edge_distance_m: float = 0.40
     min_base_move_m: float = 0.02
     enforce: bool = True
+    felt_obstacle_m: float = 0.0
+    raise_grasp_m: float = 0.0
     prefer_untried: bool = False
 
     def __post_init__(self) -> None:
         """Validate ranges."""
         if not self.approaches:
             raise ValueError("approaches: name at least one")
+        if not 0.0 <= self.raise_grasp_m <= 0.2:
+            raise ValueError("raise_grasp_m must be in [0, 0.2]")
         if min(self.samples, self.insert_samples) < 2:
             raise ValueError("samples and insert_samples must be at least 2")
 
@@ -302,7 +317,8 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
     """Choose the grasp approach for the target; predict failures before moving."""
 
     Params = PlanGraspParams
-    INPUTS = MappingProxyType({"target": TARGET_POSE})
+    INPUTS = MappingProxyType({"target": TARGET_POSE, "failure": FAILURE})
+    OPTIONAL_INPUTS = frozenset({"failure"})
     OUTPUTS = MappingProxyType({"plan": GRASP_PLAN})
     REPR_PARAMS = ("approaches",)
 
@@ -403,6 +419,11 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         base_xy = np.array([pose.x_m, pose.y_m])
         rotation = grasp_rotation(spec, detection, pose.yaw_rad)
         grasp = grasp_point(spec, detection, base_xy)
+        if p.raise_grasp_m > 0.0:
+            # Higher on the object, never nearer its top than _TOP_KEEP_M: more
+            # room under the hand (a recovery after a collision).
+            top = detection.table_height_m + float(detection.box.size_m[2])
+            grasp[2] = max(grasp[2], min(grasp[2] + p.raise_grasp_m, top - _TOP_KEEP_M))
         axis = rotation[:, 2]
         approach = grasp - spec.offset_m * axis
         forward = np.array([math.cos(pose.yaw_rad), math.sin(pose.yaw_rad), 0.0])
@@ -761,4 +782,23 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
             np.asarray(box.size_m),
             float(box.yaw_rad),
         )
-        return [table, obj]
+        felt = self._felt_obstacle()
+        return [table, obj] if felt is None else [table, obj, felt]
+
+    def _felt_obstacle(self) -> Obstacle | None:
+        """The cube around where the hand felt the latest collision, if any."""
+        size = self.params.felt_obstacle_m
+        if size <= 0.0 or not self.has("failure"):
+            return None
+        failure = self.read("failure", Failure)
+        facts = failure.facts
+        if failure.reason is not FailureReason.COLLISION or "hand_x_m" not in facts:
+            return None
+        centre = np.array(
+            [
+                float(facts["hand_x_m"]),
+                float(facts["hand_y_m"]),
+                float(facts["hand_z_m"]),
+            ]
+        )
+        return box_obstacle("felt", centre, np.full(3, size), 0.0)

@@ -11,6 +11,7 @@ from py_trees.common import Status
 from skills.context import RobotHandles, SkillContext
 from skills.skill import Skill
 from skills.steps import Step
+from world.robot.names import GRASP_SITE
 
 __all__ = ("SequencedSkill",)
 
@@ -83,7 +84,7 @@ class SequencedSkill(Skill[P], abc.ABC):
             step = self._steps[self._index]
             status = step.poll(self._robot, now)
             if status.failure is not None:
-                return self.fail(status.failure, status.message)
+                return self.fail(status.failure, status.message, self._facts(step))
             if status.running:
                 self.feedback_message = step.name
                 return Status.RUNNING
@@ -96,6 +97,22 @@ class SequencedSkill(Skill[P], abc.ABC):
                 return Status.RUNNING
         self.feedback_message = "done"
         return Status.SUCCESS
+
+    def _facts(self, step: Step) -> dict[str, float | str]:
+        """What the robot knows when a phase fails.
+
+        The phase, and where its hand (the grasp point) is, from the joint
+        encoders and the base odometry.
+        """
+        kin = self._robot.kinematics
+        q = kin.configuration(dict(self._robot.hsr.joint_state().positions))
+        hand = kin.frame_pose(GRASP_SITE, q)[:3, 3]
+        return {
+            "phase": step.name,
+            "hand_x_m": round(float(hand[0]), 4),
+            "hand_y_m": round(float(hand[1]), 4),
+            "hand_z_m": round(float(hand[2]), 4),
+        }
 
     def terminate(self, new_status: Status) -> None:
         """On preemption, cancel the server goal and hold the robot."""

@@ -37,6 +37,7 @@ from executive.campaign.plots import (
     plot_success,
 )
 from executive.campaign.provenance import provenance_lines
+from executive.campaign.recovery import recovery_lines
 from executive.campaign.results import (
     RESULTS_FILE,
     TrialResult,
@@ -501,6 +502,7 @@ def write_report(
     lines += _reason_lines(cells, lay)
     lines += _agreement_lines(results)
     lines += planning_lines(results)
+    lines += recovery_lines(results)
     lines += _time_lines(results)
     lines += _lost_lines(results, out_dir)
     if against is not None:

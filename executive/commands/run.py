@@ -8,6 +8,7 @@ from pathlib import Path
 from common.errors import InputError
 from executive.commands.arguments import (
     bounded_float,
+    bounded_int,
     finite_triple,
     input_file,
     seed,
@@ -76,9 +77,49 @@ def register(
         help="fault injection: add this to every detected position [m]",
     )
     parser.add_argument(
+        "--pose-offset-detections",
+        type=bounded_int(0, 1000),
+        default=0,
+        metavar="N",
+        help="fault injection: offset only the first N detections (0: all)",
+    )
+    faults = parser.add_mutually_exclusive_group()
+    faults.add_argument(
         "--empty-table",
         action="store_true",
         help="fault injection: put the object out of sight",
+    )
+    faults.add_argument(
+        "--object-y",
+        type=bounded_float(-1.0, 1.0),
+        default=None,
+        metavar="Y",
+        help="fault injection: put the object 0.15 m from the table edge at this "
+        "sideways position [m], in [-1, 1] (e.g. outside the first view)",
+    )
+    parser.add_argument(
+        "--pull",
+        type=bounded_float(0.0, 200.0),
+        default=0.0,
+        metavar="N",
+        help="fault injection: pull the object down with this force [N] for "
+        "0.5 s (1 s with --slippery) once the robot retreats with it, in [0, 200]",
+    )
+    parser.add_argument(
+        "--slippery",
+        type=bounded_float(0.0, 1.0, low_open=True),
+        default=1.0,
+        metavar="F",
+        help="fault injection: scale the object's friction by F while it is "
+        "pulled (with --pull 0 too), in (0, 1]",
+    )
+    parser.add_argument(
+        "--pull-delay",
+        type=bounded_float(0.0, 60.0),
+        default=0.0,
+        metavar="S",
+        help="fault injection: start the pull this long after the retreat "
+        "starts [s], in [0, 60]",
     )
     parser.set_defaults(func=_run)
 
@@ -98,7 +139,15 @@ def _run(args: argparse.Namespace) -> int:
         budget_s=args.budget,
         tick_rate_hz=args.tick_rate,
         rrd=args.rrd,
-        faults=Faults(pose_offset_m=args.pose_offset, empty_table=args.empty_table),
+        faults=Faults(
+            pose_offset_m=args.pose_offset,
+            pose_offset_detections=args.pose_offset_detections,
+            empty_table=args.empty_table,
+            object_y_m=args.object_y,
+            pull_N=args.pull,
+            pull_delay_s=args.pull_delay,
+            slippery=args.slippery,
+        ),
         library=args.library,
     )
     # The tree is read once, and bad input fails before the (slower) simulation

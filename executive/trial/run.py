@@ -27,7 +27,7 @@ from executive.trees.builder import build_tree
 from executive.trees.loader import load_tree
 from executive.trees.registry import default_registry
 from executive.trees.spec import TreeSpec
-from executive.trial.faults import faulty_placement, faulty_robot
+from executive.trial.faults import fault_observers, faulty_placement, faulty_robot
 from executive.trial.judge import JudgeParams, TrialJudge
 from executive.trial.record import PlacementRecord, TrialRecord
 from executive.trial.request import TrialRequest
@@ -107,7 +107,12 @@ def run_trial(
     context = SkillContext(clock=SimClock(sim), rng=streams.skills_rng(), robot=robot)
     judge = TrialJudge(robot.hsr, rig.referee, JudgeParams())
     trace = MotionTrace(robot.server)
-    watchers: list[RunObserver] = [judge, trace, *observers]
+    watchers: list[RunObserver] = [
+        *fault_observers(sim, request.faults),
+        judge,
+        trace,
+        *observers,
+    ]
     recording = None
     if request.rrd is not None:
         # The recorders only read the Sim: a recorded run computes the same.

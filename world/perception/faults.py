@@ -9,7 +9,7 @@ setting reaches every detection of the run.
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -25,9 +25,14 @@ class PerceptionFaults:
     Attributes:
         pose_offset_m: added to the position, centroid and box centre of every
             detection, (x, y, z) in the world [m].
+        offset_detections: only the first this many detections are shifted (0:
+            every one); the count is shared by every perception derived from
+            the one that holds these faults, so it counts the run's detections.
     """
 
     pose_offset_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    offset_detections: int = 0
+    _shifted: list[int] = field(default_factory=lambda: [0], compare=False, repr=False)
 
     @property
     def any(self) -> bool:
@@ -45,6 +50,9 @@ class PerceptionFaults:
         """
         if not self.any:
             return detection
+        if self.offset_detections and self._shifted[0] >= self.offset_detections:
+            return detection
+        self._shifted[0] += 1
         offset = np.asarray(self.pose_offset_m, dtype=np.float64)
         box = dataclasses.replace(
             detection.box, center_world=detection.box.center_world + offset

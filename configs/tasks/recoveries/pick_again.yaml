@@ -10,6 +10,9 @@ args:
   back_m: 0.25            # withdraw: the base backs away this far [m]
   table_margin_m: 0.003
   object_margin_m: 0.0
+  tolerance_m: 0.01
+  raise_grasp_m: 0.0
+  felt_obstacle_m: 0.0
   reach_high_m: 0.60
   reach_low_m: 0.66
 success: held
@@ -39,5 +42,8 @@ root:
       args:
         table_margin_m: "{table_margin_m}"
         object_margin_m: "{object_margin_m}"
+        tolerance_m: "{tolerance_m}"
+        raise_grasp_m: "{raise_grasp_m}"
+        felt_obstacle_m: "{felt_obstacle_m}"
         reach_high_m: "{reach_high_m}"
         reach_low_m: "{reach_low_m}"

@@ -8,6 +8,9 @@ args:
   prefer_untried: true    # rank approaches not yet tried in this run first
   table_margin_m: 0.003   # predicted-collision margin to the perceived table [m]
   object_margin_m: 0.0    # ... to the object's box [m]
+  tolerance_m: 0.01       # the planner's reach tolerance along the path [m]
+  raise_grasp_m: 0.0      # grasp this much higher on the object [m]
+  felt_obstacle_m: 0.0    # a cube this wide where the wrist felt a collision [m]
   reach_high_m: 0.60      # align: the target this far ahead of the base, high table [m]
   reach_low_m: 0.66       # ... low table [m]
 success: held
@@ -23,6 +26,9 @@ root:
         prefer_untried: "{prefer_untried}"
         table_margin_m: "{table_margin_m}"
         object_margin_m: "{object_margin_m}"
+        tolerance_m: "{tolerance_m}"
+        raise_grasp_m: "{raise_grasp_m}"
+        felt_obstacle_m: "{felt_obstacle_m}"
     - skill: pregrasp
     - skill: grasp
     - skill: retreat

@@ -1,0 +1,118 @@
+"""Recovery by failure reason on the simulated HSR: inject a fault, see it recovered.
+
+Each test injects one fault into a trial of configs/tasks/grasp_adaptive.yaml,
+checks that the first attempt fails with the reason the fault causes, that the
+recovery tree for that reason ran and helped, and that the referee (ground truth)
+agrees the object is held at the end. The robot never reads the fault: it sees
+only the consequences (a closed gripper, a lost grip, a force on the wrist, an
+empty view).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from common import REPO_ROOT
+from executive.trial import Faults, TrialRecord, TrialRequest, run_trial
+from skills import FailureReason
+
+ADAPTIVE = REPO_ROOT / "configs" / "tasks" / "grasp_adaptive.yaml"
+
+
+def _trial(scene: str, obj: str, seed: int, faults: Faults) -> TrialRecord:
+    return run_trial(
+        TrialRequest(
+            task=ADAPTIVE,
+            scene=scene,
+            object=obj,
+            seed=seed,
+            faults=faults,
+            budget_s=300.0,
+        )
+    )
+
+
+def _assert_recovered(record: TrialRecord, reason: FailureReason, branch: str) -> None:
+    first = record.failures_seen[0]
+    assert first.reason is reason, record.failures_seen
+    assert record.recoveries, "no recovery ran"
+    attempt = record.recoveries[0]
+    assert attempt.reason is reason
+    assert attempt.branch == f"pick_up/{branch}"
+    assert record.recoveries[-1].outcome == "helped", record.recoveries
+    assert record.succeeded, record.failure
+    assert record.referee.success, record.referee
+    # the record keeps what was tried, and a second run of it gives the same
+    data = record.to_json()
+    assert data["recoveries"][0]["reason"] == reason.value
+
+
+def test_a_wrong_first_pose_estimate_is_a_missed_grasp_recovered() -> None:
+    # The first detection is 12 cm off to the side: the fingers close on air;
+    # the recovery looks again (the second estimate is right) and grasps.
+    faults = Faults(pose_offset_m=(0.0, 0.12, 0.0), pose_offset_detections=1)
+    record = _trial("coffee_table", "mug", 101, faults)
+    _assert_recovered(record, FailureReason.MISSED_GRASP, "regrasp_centre")
+
+
+def test_an_object_outside_the_first_view_is_found_by_looking_around() -> None:
+    # 0.5 m to the left, 0.15 m from the edge: outside the first view. Five
+    # looks straight ahead find nothing; looking left finds it. The drive to it
+    # then trips the shoulder-effort stop (5.0 N m, a false stop of the thin
+    # limit), and the collision recovery after it completes the pick-up.
+    record = _trial("dining_table", "salt_box", 0, Faults(object_y_m=0.5))
+    _assert_recovered(record, FailureReason.NOT_DETECTED, "look_around")
+    assert [r.branch for r in record.recoveries] == [
+        "pick_up/look_around",
+        "pick_up/regrasp_clear",
+    ]
+    found = [f for f in record.failures_seen if f.node.endswith("look_left")]
+    assert not found, "looking left found the object"
+
+
+@pytest.mark.slow
+def test_an_object_slipping_from_the_gripper_is_picked_up_again() -> None:
+    # The bowl's friction drops to 2 % for 0.5 s as the robot lifts it: it slides
+    # out of the fingers onto the table (the wrist barely feels it); the robot
+    # sees the empty gripper, looks again and grasps it where it fell.
+    faults = Faults(slippery=0.02, pull_s=0.5)
+    record = _trial("coffee_table", "bowl", 102, faults)
+    _assert_recovered(record, FailureReason.SLIP, "regrasp_fallen")
+
+
+@pytest.mark.slow
+def test_a_too_low_first_estimate_is_refused_and_replanned() -> None:
+    # 6 cm too low: plan_grasp predicts the fingers in the table and refuses
+    # before moving; the realign recovery detects again and grasps.
+    faults = Faults(pose_offset_m=(0.0, 0.0, -0.06), pose_offset_detections=1)
+    record = _trial("dining_table", "noodle_box", 102, faults)
+    _assert_recovered(record, FailureReason.PREDICTED_COLLISION, "realign")
+    assert record.referee.max_table_force_N < 5.0
+
+
+@pytest.mark.slow
+def test_after_a_felt_collision_the_planner_keeps_clear_of_the_spot() -> None:
+    # The invisible shelf stops the sideways hand (a wrist-force collision);
+    # the collision recovery plans again with a cube around where the hand
+    # felt it, so the sideways path through the shelf is refused before moving.
+    record = _trial("dining_table_glass_shelf", "cup", 102, Faults())
+    first = record.failures_seen[0]
+    assert first.reason is FailureReason.COLLISION
+    assert {"hand_x_m", "hand_y_m", "hand_z_m"} <= set(first.facts)
+    assert record.recoveries[0].branch == "pick_up/regrasp_clear"
+    replanned = record.failures_seen[1]
+    assert replanned.node.endswith("regrasp_clear/pick_from_target/plan_grasp")
+    assert "meets the felt" in replanned.message
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(
+    strict=True,
+    reason="not recovered: with the felt obstacle no approach we have is "
+    "feasible for the cup behind the invisible shelf (top-down finds no "
+    "pregrasp at the dining table), and the realign recovery that follows "
+    "forgets the contact and meets the shelf again",
+)
+def test_an_invisible_shelf_under_the_path_is_a_collision_recovered() -> None:
+    record = _trial("dining_table_glass_shelf", "cup", 102, Faults())
+    _assert_recovered(record, FailureReason.COLLISION, "regrasp_clear")
