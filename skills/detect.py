@@ -44,6 +44,11 @@ class DetectParams:
         tilts_rad: head tilts to try in turn, negative looks down [rad].
         settle_min_s: wait at least this long after moving the head [s].
         settle_max_s: capture after this long even if the head still moves [s].
+        same_surface_m: when a detection was written before (a recovery looks
+            again), an object seen on a surface more than this far above or
+            below the earlier one is not taken: it left the table (fell to the
+            floor or onto the robot) and an arm move planned for it would swing
+            into the table [m]; ``None``: any surface.
     """
 
     __pydantic_config__ = SPEC_CONFIG
@@ -53,6 +58,7 @@ class DetectParams:
     tilts_rad: tuple[float, ...] = (-0.45, -0.65, -0.85)
     settle_min_s: float = 0.3
     settle_max_s: float = 1.5
+    same_surface_m: float | None = None
 
     def __post_init__(self) -> None:
         """Validate ranges."""
@@ -119,7 +125,8 @@ class Detect(Skill[DetectParams]):
         result = self._perception.detect(
             frame, rng=self.context.rng, target=self.params.object
         )
-        if isinstance(result, Detection):
+        refused = self._elsewhere(result) if isinstance(result, Detection) else None
+        if isinstance(result, Detection) and refused is None:
             pose = hsr.base_pose()
             edge = near_edge_distance_m(frame, result.plane, pose.T_world_base)
             edge_world = None
@@ -143,7 +150,10 @@ class Detect(Skill[DetectParams]):
                 f"{[round(float(v), 3) for v in result.position_world]}"
             )
             return Status.SUCCESS
-        self._last_message = result.message
+        if isinstance(result, Detection):
+            self._last_message = refused or ""
+        else:
+            self._last_message = result.message
         self._tilt += 1
         if self._tilt >= len(self.params.tilts_rad):
             target = self.params.object or "object"
@@ -154,6 +164,19 @@ class Detect(Skill[DetectParams]):
             )
         self._look()
         return Status.RUNNING
+
+    def _elsewhere(self, found: Detection) -> str | None:
+        """Why ``found`` is not taken (on another surface than before), or ``None``."""
+        limit = self.params.same_surface_m
+        if limit is None or not self.has("target"):
+            return None
+        before = self.read("target", Target).table_height_m
+        if abs(found.table_height_m - before) <= limit:
+            return None
+        return (
+            f"an object on a surface at {found.table_height_m:.2f} m, not on the "
+            f"table at {before:.2f} m where it was"
+        )
 
     def terminate(self, new_status: Status) -> None:
         """Nothing to cancel: the head simply stays where it looks."""

@@ -98,10 +98,14 @@ class HoldSteadyParams(ObjectHeldParams):
 
     Attributes:
         duration_s: keep still and watch the grip this long [s].
+        max_narrowing_m: the opening may narrow this much while the robot keeps
+            still [m]: a grip that holds does not close further; one that keeps
+            closing has the object sliding out from between the pads.
     """
 
     __pydantic_config__ = SPEC_CONFIG
     duration_s: Annotated[float, Field(ge=0.0, le=60.0)] = 2.0
+    max_narrowing_m: Annotated[float, Field(gt=0.0)] = 0.003
 
 
 class HoldSteady(Skill[HoldSteadyParams]):
@@ -123,15 +127,23 @@ class HoldSteady(Skill[HoldSteadyParams]):
         """Take the robot."""
         self._robot: RobotHandles = context.require_robot(self.name)
         self._start_s = 0.0
+        self._start_width_m = 0.0
 
     def initialise(self) -> None:
         """Start watching; nothing is commanded (the robot keeps its last goal)."""
         self._start_s = self.context.clock.now()
+        self._start_width_m = self._robot.hsr.gripper_width_m()
 
     def update(self) -> Status:
         """Fail with ``slip`` as soon as the grip is lost; succeed after the wait."""
         settled = self.read("width", float) if self.has("width") else None
         problem = held_problem(self._robot, self.params, settled)
+        narrowed = self._start_width_m - self._robot.hsr.gripper_width_m()
+        if problem is None and narrowed > self.params.max_narrowing_m:
+            problem = (
+                f"the opening narrowed by {narrowed * 1000:.1f} mm while holding "
+                "still (the object is sliding out)"
+            )
         if problem is not None:
             watched = self.context.clock.now() - self._start_s
             return self.fail(

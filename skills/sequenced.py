@@ -104,7 +104,9 @@ class SequencedSkill(Skill[P], abc.ABC):
         The phase, and where its hand (the grasp point) is, from the joint
         encoders and the base odometry.
         """
-        kin = self._robot.kinematics
+        kin: Any = getattr(self._robot, "kinematics", None)
+        if kin is None:  # a robot without a model (some tests' fakes)
+            return {"phase": step.name}
         q = kin.configuration(dict(self._robot.hsr.joint_state().positions))
         hand = kin.frame_pose(GRASP_SITE, q)[:3, 3]
         return {

@@ -47,6 +47,7 @@ from executive.campaign.agreement import (
 from executive.campaign.compare import compare_campaigns
 from executive.campaign.planning import format_share, planning_stats
 from executive.campaign.provenance import read_manifest
+from executive.campaign.recovery import recovery_stats
 from executive.campaign.report import summarise, wilson_interval
 from executive.campaign.results import TrialResult, read_results, results_file
 from executive.campaign.spec import CampaignSpec, load_campaign
@@ -196,12 +197,38 @@ def _planning(root: Path, names: Sequence[str]) -> str:
     return "\n".join(rows) + "\n"
 
 
+def _recovery(root: Path, names: Sequence[str]) -> str:
+    """Per campaign and failure reason: seen, recoveries run, helped."""
+    rows = [
+        "| campaign | trials with a recovery: succeeded | attempts per success "
+        "| false successes | per reason: seen / recoveries run / helped |",
+        "| --- | --- | --- | --- | --- |",
+    ]
+    for name in names:
+        stats = recovery_stats(_records(root, name))
+        if stats is None:
+            rows.append(f"| `{name}` | 0 | - | - | - |")
+            continue
+        per = stats.attempts_per_success
+        reasons = "; ".join(
+            f"{reason} {r.seen} / {r.answered} / {r.helped}"
+            for reason, r in stats.by_reason.items()
+        )
+        rows.append(
+            f"| `{name}` | {stats.with_recovery}: {stats.recovered} "
+            f"| {'-' if per is None else f'{per:.2f}'} "
+            f"| {len(stats.false_successes)} | {reasons} |"
+        )
+    return "\n".join(rows) + "\n"
+
+
 _REASONS = ("collision", "slip", "not_grasped")
 _KINDS = {
     "table": _table,
     "paired": _paired,
     "reasons": _reasons,
     "planning": _planning,
+    "recovery": _recovery,
 }
 
 

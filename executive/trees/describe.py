@@ -10,7 +10,9 @@ from __future__ import annotations
 import dataclasses
 from typing import Any
 
+from executive.trees.nodes.failed_with import FailedWithSpec
 from executive.trees.nodes.kind import NodeSpec
+from executive.trees.nodes.recover import RecoverSpec
 from executive.trees.nodes.skill import SkillSpec
 from executive.trees.spec import TreeSpec
 
@@ -44,6 +46,18 @@ def _node_line(spec: NodeSpec) -> str:
             parts.append(f"writes {outs}")
         parts.append(f"params: {settings_text(spec.params)}")
         return f"{spec.name} [{'; '.join(parts)}]"
+    if isinstance(spec, RecoverSpec):
+        branches = "; ".join(
+            f"{'/'.join(r.value for r in b.reasons)} -> {b.node.name}"
+            for b in spec.branches
+        )
+        return (
+            f"{spec.name} [recover: attempts={spec.settings.attempts}; "
+            f"on failure: {branches}]"
+        )
+    if isinstance(spec, FailedWithSpec):
+        reasons = ", ".join(r.value for r in spec.reasons)
+        return f"{spec.name} [failed_with: {reasons}; reads {spec.key}]"
     fields = [
         f"{f.name}={getattr(spec, f.name)!r}"
         for f in dataclasses.fields(spec)

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import os
 import re
 from collections.abc import Iterable, Mapping
 from pathlib import Path
@@ -284,12 +285,13 @@ class _Loader:
                 source=ctx.source,
                 line=ctx.where.line,
             )
-        target = ctx.source.parent / rel
+        # normpath: an include of ../x.yaml reads as the file's own path
+        target = Path(os.path.normpath(ctx.source.parent / rel))
         if not target.is_file():
             folder = target.parent
             available = (
                 sorted(
-                    str(p.relative_to(ctx.source.parent)) for p in folder.glob("*.yaml")
+                    os.path.relpath(p, ctx.source.parent) for p in folder.glob("*.yaml")
                 )
                 if folder.is_dir()
                 else []

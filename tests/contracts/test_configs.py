@@ -45,7 +45,7 @@ from world.referee import Referee
 CONFIGS = configs_dir()
 #: Which files each loader claims, as globs under configs/ (test_every_file_is_checked).
 CLAIMS = {
-    "tasks": ("tasks/*.yaml",),
+    "tasks": ("tasks/*.yaml", "tasks/recoveries/*.yaml"),
     "scenes": ("scenes/*.yaml",),
     "objects": ("objects/*.yaml",),
     "robots": ("robots/*.yaml",),
@@ -102,7 +102,12 @@ def rig() -> Iterator[Rig]:
 @_params("tasks")
 def test_task_loads_builds_and_sets_up(path: Path, rig: Rig) -> None:
     registry = default_registry()
-    spec = load_tree(path, registry=registry)
+    # A recovery subtree runs after a detection (and a grasp): its tree provides
+    # the target (and the grip width).
+    provided = (
+        ("target_pose", "grasp_width") if path.parent.name == "recoveries" else ()
+    )
+    spec = load_tree(path, registry=registry, provided_keys=provided)
     # Every skill it names exists and its params are that skill's Params.
     leaves = [node for _, node in iter_nodes(spec.root) if isinstance(node, SkillSpec)]
     assert leaves, f"{path} runs no skill"

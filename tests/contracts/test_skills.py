@@ -20,8 +20,9 @@ from py_trees.common import Status
 from common import ConfigError, parse_spec
 from executive.trees.registry import default_registry
 from executive.trial.rig import Rig
-from skills.failure import FailureReason
+from skills.failure import Failure, FailureReason
 from skills.keys import (
+    FAILURE,
     GRASP_PLAN,
     GRASP_WIDTH,
     PLACE_TARGET,
@@ -80,11 +81,26 @@ INPUT_VALUES: dict[str, Callable[[SkillDriver], object]] = {
     PLACE_TARGET: _beside,
     GRASP_WIDTH: lambda driver: 0.095,
     GRASP_PLAN: _planned,
+    # the latest failure of the run, as a failing skill writes it
+    FAILURE: lambda driver: Failure(
+        reason=FailureReason.MISSED_GRASP,
+        node="pick_up/grasp",
+        sim_time_s=0.0,
+        message="verify grip: gripper closed to -0.2 mm",
+        facts={
+            "phase": "verify grip",
+            "hand_x_m": 0.6,
+            "hand_y_m": 0.0,
+            "hand_z_m": 0.8,
+        },
+    ),
 }
 
 
 def _outputs() -> set[str]:
-    return {key for name in NAMES for key in REGISTRY.get(name).OUTPUTS.values()}
+    # every skill writes the failure key when it fails (Skill.fail)
+    declared = {key for name in NAMES for key in REGISTRY.get(name).OUTPUTS.values()}
+    return declared | {FAILURE}
 
 
 @pytest.mark.parametrize("name", NAMES)

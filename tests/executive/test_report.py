@@ -303,3 +303,84 @@ def test_planning_predictions_against_outcomes(tmp_path: Path) -> None:
     plain.mkdir()
     _write(plain, [_record("mug", "dining_table", 0, ok=True, robot=None, ref=None)])
     assert "Grasp planning" not in write_report(plain).read_text()
+
+
+def _recovered(
+    i: int, attempts: list[tuple[str, str]], *, ok: bool, robot_ok: bool
+) -> TrialRecord:
+    from skills.failure import RecoveryAttempt
+
+    record = _record(
+        "mug",
+        "dining_table",
+        i,
+        ok=ok,
+        robot=None if robot_ok else attempts[0][0],
+        ref=None if ok else "slip",
+    )
+    steps = tuple(
+        RecoveryAttempt(
+            recover="pick_up",
+            attempt=k + 1,
+            reason=FailureReason(reason),
+            failed_node="pick_up/pick/grasp",
+            message="m",
+            branch=f"pick_up/{branch}",
+            started_s=10.0 * k,
+            ended_s=10.0 * k + 4.0,
+            outcome="helped" if (k == len(attempts) - 1 and robot_ok) else "failed",
+        )
+        for k, (reason, branch) in enumerate(attempts)
+    )
+    seen = tuple(
+        dataclasses.replace(
+            record.failure or stand_in_record(record.request(), success=False).failure,
+            reason=FailureReason(r),
+        )
+        for r, _ in attempts
+    )
+    return dataclasses.replace(record, recoveries=steps, failures_seen=seen)
+
+
+def test_recovery_section_counts_per_reason_and_false_successes(
+    tmp_path: Path,
+) -> None:
+    from executive.campaign.recovery import recovery_stats
+
+    records = [
+        # missed grasp, regrasp helped
+        _recovered(0, [("missed_grasp", "regrasp_centre")], ok=True, robot_ok=True),
+        # slip, regrasp failed with a collision, collision recovery helped
+        _recovered(
+            1,
+            [("slip", "regrasp_fallen"), ("collision", "regrasp_clear")],
+            ok=True,
+            robot_ok=True,
+        ),
+        # unreachable, realign failed: the run fails
+        _recovered(2, [("unreachable", "realign")], ok=False, robot_ok=False),
+        # no recovery needed, but the robot's success is refuted: a false success
+        _record("mug", "dining_table", 3, ok=False, robot=None, ref="slip"),
+        _record("mug", "dining_table", 4, ok=True, robot=None, ref=None),
+    ]
+    stats = recovery_stats(records)
+    assert stats is not None
+    assert (stats.with_recovery, stats.recovered, stats.successes) == (3, 2, 3)
+    assert stats.attempts == (2, 3, 1)
+    assert stats.attempts_per_success == pytest.approx(2.0)
+    assert stats.false_successes == ("dining_table/mug/03",)
+    assert stats.by_reason["missed_grasp"].helped == 1
+    assert stats.by_reason["slip"].answered == 1
+    assert stats.by_reason["slip"].helped == 0
+    assert stats.by_reason["unreachable"].final == 1
+    assert stats.time_recovering_s == pytest.approx(4 * 4.0)
+    assert stats.branches["regrasp_clear"] == (1, 1)
+    _write(tmp_path, records)
+    text = write_report(tmp_path).read_text()
+    assert "## Recovery by failure reason" in text
+    assert "| missed_grasp | 1 | 1 | 1 | 4 | 0 |" in text
+    assert "False successes (the robot reported success, the referee judged " in text
+    assert "dining_table/mug/03" in text
+    # a campaign without recoveries has no such section
+    _write(tmp_path, records[3:])
+    assert "Recovery by failure reason" not in write_report(tmp_path).read_text()

@@ -37,7 +37,10 @@ root:
         retry: {attempts: 3}
         child:
           skill: detect
-          params: {correction: "{correction}", tilts_rad: [-0.45, -0.65, -0.85, -1.0]}
+          # only on the table it was on: an object that fell to the floor or
+          # onto the robot is not picked up from here (the arm would swing
+          # into the table)
+          params: {correction: "{correction}", same_surface_m: 0.05}
     - include: pick_from_target.yaml
       args:
         table_margin_m: "{table_margin_m}"
