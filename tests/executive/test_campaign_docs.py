@@ -17,7 +17,13 @@ def _blocks(text: str) -> list[tuple[str, str]]:
 
 def test_the_docs_carry_every_kind_of_block_on_committed_results() -> None:
     blocks = _blocks(DOCS.read_text(encoding="utf-8"))
-    assert {kind for kind, _ in blocks} == {"table", "paired", "reasons", "planning"}
+    assert {kind for kind, _ in blocks} == {
+        "table",
+        "paired",
+        "reasons",
+        "planning",
+        "recovery",
+    }
     for _kind, what in blocks:
         for name in re.split(r"[\s:]+", what.strip()):
             assert (RESULTS / name).is_dir(), f"docs/results/{name} is not committed"

@@ -10,16 +10,21 @@ empty view).
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from common import REPO_ROOT
+from executive.recording.reader import RecordingReader
 from executive.trial import Faults, TrialRecord, TrialRequest, run_trial
 from skills import FailureReason
 
 ADAPTIVE = REPO_ROOT / "configs" / "tasks" / "grasp_adaptive.yaml"
 
 
-def _trial(scene: str, obj: str, seed: int, faults: Faults) -> TrialRecord:
+def _trial(
+    scene: str, obj: str, seed: int, faults: Faults, rrd: Path | None = None
+) -> TrialRecord:
     return run_trial(
         TrialRequest(
             task=ADAPTIVE,
@@ -28,6 +33,7 @@ def _trial(scene: str, obj: str, seed: int, faults: Faults) -> TrialRecord:
             seed=seed,
             faults=faults,
             budget_s=300.0,
+            rrd=rrd,
         )
     )
 
@@ -47,12 +53,23 @@ def _assert_recovered(record: TrialRecord, reason: FailureReason, branch: str) -
     assert data["recoveries"][0]["reason"] == reason.value
 
 
-def test_a_wrong_first_pose_estimate_is_a_missed_grasp_recovered() -> None:
+def test_a_wrong_first_pose_estimate_is_a_missed_grasp_recovered(
+    tmp_path: Path,
+) -> None:
     # The first detection is 12 cm off to the side: the fingers close on air;
     # the recovery looks again (the second estimate is right) and grasps.
     faults = Faults(pose_offset_m=(0.0, 0.12, 0.0), pose_offset_detections=1)
-    record = _trial("coffee_table", "mug", 101, faults)
+    rrd = tmp_path / "trial.rrd"
+    record = _trial("coffee_table", "mug", 101, faults, rrd)
     _assert_recovered(record, FailureReason.MISSED_GRASP, "regrasp_centre")
+    # the recording shows the recovery starting and how it ended, in sim time
+    texts = RecordingReader(rrd).texts("events/recovery")
+    times = sorted(
+        t for a in record.recoveries for t in (a.started_s, a.ended_s) if t is not None
+    )
+    assert [t.sim_time_s for t in texts] == pytest.approx(times)
+    assert "missed_grasp at pick_up/pick/pick_up_once/grasp" in texts[0].text
+    assert "helped" in texts[-1].text
 
 
 def test_an_object_outside_the_first_view_is_found_by_looking_around() -> None:
@@ -116,3 +133,18 @@ def test_after_a_felt_collision_the_planner_keeps_clear_of_the_spot() -> None:
 def test_an_invisible_shelf_under_the_path_is_a_collision_recovered() -> None:
     record = _trial("dining_table_glass_shelf", "cup", 102, Faults())
     _assert_recovered(record, FailureReason.COLLISION, "regrasp_clear")
+
+
+@pytest.mark.slow
+def test_the_adaptive_pick_and_place_runs_end_to_end() -> None:
+    record = run_trial(
+        TrialRequest(
+            task=REPO_ROOT / "configs" / "tasks" / "pick_and_place_adaptive.yaml",
+            scene="coffee_table",
+            object="noodle_box",
+            seed=101,
+            budget_s=300.0,
+        )
+    )
+    assert record.succeeded, record.failure
+    assert record.referee.success, record.referee  # placed: released, upright, moved
