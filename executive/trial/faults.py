@@ -82,7 +82,7 @@ class ObjectPull:
 
     Args:
         sim: the trial's simulation.
-        faults: the trial's faults (``pull_N`` > 0).
+        faults: the trial's faults (``faults.pulls``).
     """
 
     def __init__(self, sim: Sim, faults: Faults) -> None:
