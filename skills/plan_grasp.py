@@ -251,6 +251,9 @@ class GraspPlan:
             "primitive": self.primitive,
             "predicted_failure": predicted,
             "base_moved": self.base_world is not None,
+            # the approaches earlier plans of the run chose (only after a
+            # recovery planned again, so earlier records compare as before)
+            **({"tried": list(self.tried[:-1])} if len(self.tried) > 1 else {}),
             "ranking": [
                 {
                     "approach": p.approach,

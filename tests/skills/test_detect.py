@@ -157,3 +157,24 @@ def test_params_from_yaml(tmp_path: Path) -> None:
         line=PARAMS_LINE,
         mentions="correction",
     )
+
+
+def test_an_object_on_another_surface_than_before_is_not_taken(rig: Rig) -> None:
+    # A recovery looks again after an earlier detection: with same_surface_m, an
+    # object found on a surface 30 cm away from the earlier one's is refused.
+    import dataclasses
+
+    driver = SkillDriver(rig, seed=0)
+    assert driver.run_skill(Detect()) == Status.SUCCESS
+    before = driver.target()
+    moved = dataclasses.replace(before, table_height_m=before.table_height_m - 0.3)
+    py_trees.blackboard.Blackboard.set("/" + TARGET_POSE, moved)
+    strict = Detect(params=DetectParams(tilts_rad=(-0.45,), same_surface_m=0.05))
+    assert driver.run_skill(strict) == Status.FAILURE
+    failure = strict.failure
+    assert failure is not None and failure.reason is FailureReason.NOT_DETECTED
+    assert "not on the table at 0.44 m where it was" in failure.message
+    # on the same surface it is taken again
+    py_trees.blackboard.Blackboard.set("/" + TARGET_POSE, before)
+    again = Detect(params=DetectParams(tilts_rad=(-0.45,), same_surface_m=0.05))
+    assert driver.run_skill(again) == Status.SUCCESS

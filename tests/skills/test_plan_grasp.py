@@ -50,3 +50,33 @@ def test_a_predicted_failure_ends_the_pick_up_before_the_arm_moves() -> None:
     # Nothing touched the table: the arm never left the alignment pose.
     assert record.referee.max_table_force_N in (None, 0.0)
     assert record.paths.planned == ()  # no hand motion was sent
+
+
+def test_planning_again_prefers_an_approach_not_yet_tried(tmp_path: Path) -> None:
+    # On the coffee table the noodle box can be taken sideways and from above;
+    # the first plan takes sideways (the preferred approach), a second plan with
+    # prefer_untried (as the recoveries plan) takes top-down.
+    tree = tmp_path / "plan_twice.yaml"
+    tree.write_text(
+        "name: plan_twice\n"
+        "root:\n"
+        "  sequence: s\n"
+        "  memory: true\n"
+        "  children:\n"
+        "    - skill: detect\n"
+        "    - skill: align\n"
+        "    - skill: plan_grasp\n"
+        "    - skill: plan_grasp\n"
+        "      name: plan_again\n"
+        "      params: {prefer_untried: true}\n"
+    )
+    record = run_trial(
+        TrialRequest(task=tree, scene="coffee_table", object="noodle_box", seed=101)
+    )
+    assert record.succeeded, record.failure  # the tree only plans
+    plan = record.grasp_plan
+    assert plan is not None
+    feasible = [p["approach"] for p in plan["ranking"] if p["feasible"]]
+    assert {"sideways", "top_down"} <= set(feasible)
+    assert plan["tried"] == ["sideways"]
+    assert plan["approach"] == "top_down"
