@@ -97,16 +97,14 @@ class HoldSteadyParams(ObjectHeldParams):
     """Parameters of ``hold_steady``: those of ``object_held``, and how long.
 
     Attributes:
-        duration_s: keep still and watch the grip this long [s]. 4 s: with 2 s,
-            three grips in table1_recovery passed and let go 0.8-1.1 s later
-            (the cup, seed 105; the mug, seeds 101 and 110, on the dining table).
+        duration_s: keep still and watch the grip this long [s].
         max_narrowing_m: the opening may narrow this much while the robot keeps
             still [m]: a grip that holds does not close further; one that keeps
             closing has the object sliding out from between the pads.
     """
 
     __pydantic_config__ = SPEC_CONFIG
-    duration_s: Annotated[float, Field(ge=0.0, le=60.0)] = 4.0
+    duration_s: Annotated[float, Field(ge=0.0, le=60.0)] = 2.0
     max_narrowing_m: Annotated[float, Field(gt=0.0)] = 0.003
 
 

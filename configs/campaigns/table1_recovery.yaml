@@ -3,7 +3,7 @@
 # table1_approaches.yaml, run with configs/tasks/grasp_adaptive.yaml: the approach
 # chosen by context as in table1_approaches, and when the pick-up fails the
 # recovery tree for the failure's reason runs (configs/tasks/recoveries/, at most
-# three recoveries); before success the robot holds still 4 s watching the grip.
+# three recoveries); before success the robot holds still 2 s watching the grip.
 # The budget is 300 s of sim time (120 s in the other Table 1 campaigns), for the
 # recoveries.
 #

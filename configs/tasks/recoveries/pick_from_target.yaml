@@ -1,6 +1,6 @@
 # The rest of a pick-up once the object is seen (a recovery's last part): align the
 # base to the detection, plan the grasp approach again, pregrasp, grasp, retreat,
-# check the hold and keep still 4 s watching it. Included by the recovery trees beside it; on its own it needs a
+# check the hold and keep still 2 s watching it. Included by the recovery trees beside it; on its own it needs a
 # detection on the blackboard (target_pose).
 name: pick_from_target
 description: Align to the detected object, plan the approach, grasp, retreat, check the hold

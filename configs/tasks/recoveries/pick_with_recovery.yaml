@@ -1,5 +1,5 @@
 # The pick-up with recoveries, shared by grasp_adaptive.yaml and
-# pick_and_place_adaptive.yaml: grasp_approaches.yaml and 4 s of holding still
+# pick_and_place_adaptive.yaml: grasp_approaches.yaml and 2 s of holding still
 # inside a recover node whose branches answer each failure reason with the
 # recovery tree beside this file (docs/failures.md lists them).
 name: pick_with_recovery
