@@ -5,13 +5,11 @@
 # the controller moves the base when the arm nears a singularity: most refusals
 # are paths that leave the arm-only reach by 1-2 cm (measured in table1_recovery:
 # 111 of 118 realigned plans failed again for that reason with the base pose
-# changed). So the second plan allows 2.5 cm and no table margin beyond contact,
-# and grasps 3 cm higher on the object: the predicted collisions are mostly the
-# forearm meeting the table's edge at the end of the path, which that lifts.
+# changed). So the second plan allows 2.5 cm and no table margin beyond contact.
 name: unreachable
 description: Back away, detect again, align, plan with the controller's margins, grasp
 success: held
 root:
   include: pick_again.yaml
   name: realign
-  args: {lift_m: 0.0, back_m: 0.15, tolerance_m: 0.025, table_margin_m: 0.0, raise_grasp_m: 0.03}
+  args: {lift_m: 0.0, back_m: 0.15, tolerance_m: 0.025, table_margin_m: 0.0}
