@@ -28,6 +28,8 @@ __all__ = (
     "DecoratorSettings",
     "DecoratorSpec",
     "NoSettings",
+    "parse_child",
+    "parse_settings",
 )
 
 
@@ -124,17 +126,11 @@ class DecoratorNodeKind(NodeKind[DecoratorSpec], Generic[SettingsT]):
 
     def parse(self, raw: Mapping[str, Any], ctx: ParseContext) -> DecoratorSpec:
         """Parse a decorator node (see :meth:`NodeKind.parse`)."""
-        settings = self._settings(raw, ctx)
+        settings = parse_settings(raw, ctx, kind=str(self.name), cls=self.settings_type)
         name = ctx.name(raw, "name", default=str(self.name))
-        if "child" not in raw:
-            raise TreeKeyError(
-                f"{self.name} {name!r} needs a child",
-                name="child",
-                source=ctx.source,
-                line=ctx.where.line,
-                fix="Add child: with the node it decorates",
-            )
-        child = ctx.node(raw["child"], line_of(raw, ("child",)))
+        child = parse_child(
+            raw, ctx, kind=str(self.name), name=name, role="the node it decorates"
+        )
         return DecoratorSpec(
             name=name, kind=self.name, settings=settings, child=child, where=ctx.where
         )
@@ -153,24 +149,75 @@ class DecoratorNodeKind(NodeKind[DecoratorSpec], Generic[SettingsT]):
             )
         return self.decorate(builder.build(spec.child), settings, spec.name)
 
-    def _settings(self, raw: Mapping[str, Any], ctx: ParseContext) -> SettingsT:
-        value = raw[self.name]
-        if value is None:
-            value = {}
-        if not isinstance(value, Mapping):
-            raise TreeValueError(
-                f"{self.name} takes a mapping of settings, got {value!r}",
-                name=str(self.name),
-                source=ctx.source,
-                line=ctx.where.line,
-                choices=tuple(f.name for f in dataclasses.fields(self.settings_type)),
-                fix=f"Write e.g. {self.name}: {{...}}",
-            )
-        return ctx.fields(
-            self.settings_type,
-            ctx.substituted(value, line=ctx.where.line),
-            error=TreeValueError,
-            name=str(self.name),
-            what=f"{self.name} settings",
+
+T = TypeVar("T")
+
+
+def parse_settings(
+    raw: Mapping[str, Any],
+    ctx: ParseContext,
+    *,
+    kind: str,
+    cls: type[T],
+    example: str = "{...}",
+) -> T:
+    """Parse a node's settings, written as its kind's value (``retry: {attempts: 3}``).
+
+    ``~`` means no settings given (the defaults apply).
+
+    Args:
+        raw: the node's mapping.
+        ctx: its parsing context.
+        kind: the kind key, whose value holds the settings.
+        cls: the settings dataclass (``__pydantic_config__ = SPEC_CONFIG``).
+        example: the settings shown in the fix of a value that is no mapping.
+
+    Raises:
+        TreeValueError: not a mapping, or a key or value the settings reject.
+    """
+    value = raw[kind]
+    if value is None:
+        value = {}
+    if not isinstance(value, Mapping):
+        raise TreeValueError(
+            f"{kind} takes a mapping of settings, got {value!r}",
+            name=kind,
+            source=ctx.source,
             line=ctx.where.line,
+            choices=tuple(f.name for f in dataclasses.fields(cls)),  # type: ignore[arg-type]
+            fix=f"Write e.g. {kind}: {example}",
         )
+    return ctx.fields(
+        cls,
+        ctx.substituted(value, line=ctx.where.line),
+        error=TreeValueError,
+        name=kind,
+        what=f"{kind} settings",
+        line=ctx.where.line,
+    )
+
+
+def parse_child(
+    raw: Mapping[str, Any], ctx: ParseContext, *, kind: str, name: str, role: str
+) -> NodeSpec:
+    """Parse the one node under ``child:``, which must be written.
+
+    Args:
+        raw: the node's mapping.
+        ctx: its parsing context.
+        kind: the node's kind, for the message.
+        name: the node's name, for the message.
+        role: what the child is, for the fix ("the node it decorates").
+
+    Raises:
+        TreeKeyError: no ``child:``.
+    """
+    if "child" not in raw:
+        raise TreeKeyError(
+            f"{kind} {name!r} needs a child",
+            name="child",
+            source=ctx.source,
+            line=ctx.where.line,
+            fix=f"Add child: with {role}",
+        )
+    return ctx.node(raw["child"], line_of(raw, ("child",)))

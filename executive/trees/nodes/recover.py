@@ -44,6 +44,7 @@ from common.yaml_spec import SPEC_CONFIG, line_of
 from executive.errors import RunnerError, TreeKeyError, TreeValueError
 from executive.trees.failures import find_failure
 from executive.trees.nodes.context import ParseContext, check_keys, unique_names
+from executive.trees.nodes.decorator import parse_child, parse_settings
 from executive.trees.nodes.kind import BuildContext, Location, NodeKind, NodeSpec
 from executive.trees.nodes.reasons import parse_reasons
 from skills.context import Clock, SkillContext
@@ -338,36 +339,13 @@ class RecoverKind(NodeKind[RecoverSpec]):
 
     def parse(self, raw: Mapping[str, Any], ctx: ParseContext) -> RecoverSpec:
         """Parse the node (see :meth:`NodeKind.parse`)."""
-        value = raw.get(self.name)
-        if value is None:
-            value = {}
-        if not isinstance(value, Mapping):
-            raise TreeValueError(
-                f"recover takes a mapping of settings, got {value!r}",
-                name=self.name,
-                source=ctx.source,
-                line=ctx.where.line,
-                choices=("attempts",),
-                fix="Write e.g. recover: {attempts: 2}",
-            )
-        settings = ctx.fields(
-            RecoverSettings,
-            ctx.substituted(value, line=ctx.where.line),
-            error=TreeValueError,
-            name=self.name,
-            what="recover settings",
-            line=ctx.where.line,
+        settings = parse_settings(
+            raw, ctx, kind=self.name, cls=RecoverSettings, example="{attempts: 2}"
         )
         name = ctx.name(raw, "name", default=self.name)
-        if "child" not in raw:
-            raise TreeKeyError(
-                f"recover {name!r} needs a child",
-                name="child",
-                source=ctx.source,
-                line=ctx.where.line,
-                fix="Add child: with the node to try first",
-            )
-        child = ctx.node(raw["child"], line_of(raw, ("child",)))
+        child = parse_child(
+            raw, ctx, kind=self.name, name=name, role="the node to try first"
+        )
         branches = self._branches(raw, ctx, name)
         nodes = unique_names([child, *(b.node for b in branches)])
         return RecoverSpec(
