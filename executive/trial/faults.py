@@ -99,10 +99,8 @@ class ObjectPull:
         self._friction = sim.model.geom_friction[self._geoms].copy()
         self._priority = sim.model.geom_priority[self._geoms].copy()
         self._grasped = False
+        self._started = False  # the fault acts once per run
         self._until_s: float | None = None
-        self._done = False
-        #: Sim time the pull started, or ``None`` (for tests and the record).
-        self.started_s: float | None = None
 
     def on_start(self, start: RunStart) -> None:
         """Nothing to do before the first tick."""
@@ -113,8 +111,7 @@ class ObjectPull:
         if self._until_s is not None and record.sim_time_s >= self._until_s - 1e-9:
             self._release()
             self._until_s = None
-            self._done = True
-        if self._done or self._until_s is not None:
+        if self._started:
             return
         if tip == "grasp":
             self._grasped = True
@@ -133,7 +130,7 @@ class ObjectPull:
                     self._friction * self._slippery
                 )
             self._until_s = record.sim_time_s + self._duration_s
-            self.started_s = record.sim_time_s
+            self._started = True
 
     def on_finish(self, result: RunResult) -> None:
         """Remove any force still on and restore the friction."""
