@@ -9,7 +9,7 @@ import pytest
 
 from world import HSR, Sim, UnknownNameError
 from world.referee import Referee
-from world.robot.names import ARM_JOINTS, GRIPPER_JOINT
+from world.robot.names import ARM_JOINTS, BASE_JOINTS, GRIPPER_JOINT
 
 SPEED_TOL = 0.01  # [m/s or rad/s] the servos track a steady command closely
 RAMP_TOL = 0.02  # [m/s] the applied ramp lags the ideal one by one period at most
@@ -235,3 +235,29 @@ def test_joint_efforts_carry_the_load_not_the_arm(
         sim.advance(0.01)
         peak = max(peak, abs(hsr.joint_efforts(("arm_flex_joint",))["arm_flex_joint"]))
     assert peak > 0.3
+
+
+def test_joint_positions_read_what_the_state_and_odometry_read(
+    robot: tuple[Sim, HSR, Referee],
+) -> None:
+    sim, hsr, _ = robot
+    hsr.command_base_velocity(0.1, 0.05, 0.2)
+    hsr.command_joint_velocities({"arm_flex_joint": -0.3})
+    sim.advance(0.3)
+    state = hsr.joint_state()
+    pose = hsr.base_pose()
+    names = (*BASE_JOINTS, *state.positions)
+    for _ in range(2):  # the second read comes through the cached addresses
+        got = hsr.joint_positions(names)
+        assert got.tolist() == [
+            pose.x_m,
+            pose.y_m,
+            pose.yaw_rad,
+            *state.positions.values(),
+        ]
+    got[0] += 1.0  # a copy, not a view of the state
+    assert hsr.base_pose() == pose
+    assert hsr.wrist_force_N().tolist() == hsr.wrist_wrench().force_N.tolist()
+    with pytest.raises(KeyError):
+        hsr.joint_positions(("no_such_joint",))
+    hsr.hold()

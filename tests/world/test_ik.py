@@ -125,3 +125,30 @@ def test_split_sums_to_velocity_and_keeps_z_on_arm() -> None:
     np.testing.assert_allclose(v_arm + v_base, v)
     np.testing.assert_allclose(v_base, [0.75 * 0.05, 0.75 * -0.02, 0.0])
     np.testing.assert_allclose(split_velocity(v, 1.0)[1], 0.0)
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    arrays(np.float64, 5, elements=st.floats(-3.0, 3.0)),
+    arrays(np.float64, 5, elements=st.floats(-2.0, 2.0)),
+    st.floats(0.0, 0.05),
+)
+def test_joint_velocity_limits_are_bitwise_the_array_expression(
+    qd: np.ndarray, q: np.ndarray, margin: float
+) -> None:
+    # The loop in plain floats must compute exactly what the numpy expression it
+    # replaced computes (the same trial gives the same record).
+    lower = np.array([0.0, -2.6, -1.9, -1.9, -1.9])
+    upper = np.array([0.69, 0.0, 3.6, 1.2, 3.6])
+    vmax = np.array([0.15, 1.0, 1.0, 1.0, 1.0])
+    ratio = np.max(np.abs(qd) / vmax)
+    scaled = qd / ratio if ratio > 1.0 else qd
+    expected = np.clip(
+        scaled,
+        np.minimum((lower + margin - q) / 0.01, 0.0),
+        np.maximum((upper - margin - q) / 0.01, 0.0),
+    )
+    got = limit_joint_velocities(
+        qd, q, lower=lower, upper=upper, velocity_limit=vmax, dt_s=0.01, margin=margin
+    )
+    assert np.array_equal(got, expected)

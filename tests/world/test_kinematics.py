@@ -164,3 +164,18 @@ def test_unknown_names_list_the_choices(kin: HSRKinematics) -> None:
         kin.frame_id("no_such_frame")
     with pytest.raises(UnknownNameError, match="arm_lift_joint"):
         kin.configuration({"torso_lift_joint": 0.1})
+
+
+def test_the_vector_paths_give_the_same_numbers(kin: HSRKinematics) -> None:
+    # The control loop's configuration_vector and placement must give exactly
+    # what configuration and frame_pose give.
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        values = rng.uniform(-0.5, 0.5, len(kin.joint_names))
+        q = kin.configuration(dict(zip(kin.joint_names, values.tolist(), strict=True)))
+        assert np.array_equal(kin.configuration_vector(values), q)
+        assert np.array_equal(
+            kin.placement(GRASP_SITE, q), kin.frame_pose(GRASP_SITE, q)
+        )
+    with pytest.raises(ValueError, match="positions"):
+        kin.configuration_vector(np.zeros(3))

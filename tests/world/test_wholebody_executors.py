@@ -24,7 +24,7 @@ import pytest
 import world.wholebody.server as server_module
 from world import HSR, HSRKinematics, Sim
 from world.errors import WorldError
-from world.robot.names import ARM_JOINTS
+from world.robot.names import ARM_JOINTS, BASE_JOINTS
 from world.robot.readings import BasePose, Wrench
 from world.robot.travel import BaseTravel
 from world.wholebody.base_pose import BasePoseExecutor
@@ -110,7 +110,12 @@ class FakeHSR:
         return self.pose
 
     def joint_positions(self, names: typing.Sequence[str]) -> np.ndarray:
+        if tuple(names) == BASE_JOINTS:  # odometry
+            return np.array([self.pose.x_m, self.pose.y_m, self.pose.yaw_rad])
         return self.arm.copy()
+
+    def wrist_force_N(self) -> np.ndarray:
+        return self.wrist_N.copy()
 
     def wrist_wrench(self) -> Wrench:
         return Wrench(time_s=self.time_s, force_N=self.wrist_N, torque_Nm=np.zeros(3))

@@ -78,6 +78,10 @@ class HSR:
         ix = sim.index
         self._qpos = {j: ix.qpos_adr(j) for j in (*BASE_JOINTS, *STATE_JOINTS)}
         self._qvel = {j: ix.qvel_adr(j) for j in (*BASE_JOINTS, *STATE_JOINTS)}
+        self._base_adr = tuple(self._qpos[j] for j in BASE_JOINTS)
+        # Address arrays per joint tuple asked for: one gather per reading, the
+        # control loop reads the same few tuples every period.
+        self._gather: dict[tuple[str, ...], NDArray[np.intp]] = {}
         self._ft_force = ix.sensor_slice(FT_FORCE_SENSOR)
         self._ft_torque = ix.sensor_slice(FT_TORQUE_SENSOR)
         self._actuators = {j: ix.actuator_id(j) for j in (*ARM_JOINTS, *HEAD_JOINTS)}
@@ -153,9 +157,20 @@ class HSR:
         )
 
     def joint_positions(self, names: Sequence[str] = ARM_JOINTS) -> NDArray[np.float64]:
-        """Positions of the named joints in the given order [m or rad], (n,)."""
-        d = self._sim.data
-        return np.array([d.qpos[self._qpos[n]] for n in names])
+        """Positions of the named joints in the given order [m or rad], (n,).
+
+        The base's joints (``odom_x``, ``odom_y``, ``odom_t``) are odometry.
+
+        Raises:
+            KeyError: a name that is not a base, arm, head or gripper joint.
+        """
+        key = tuple(names)
+        index = self._gather.get(key)
+        if index is None:
+            index = np.array([self._qpos[n] for n in key], dtype=np.intp)
+            self._gather[key] = index
+        positions: NDArray[np.float64] = self._sim.data.qpos[index]
+        return positions
 
     def joint_velocities(
         self, names: Sequence[str] = ARM_JOINTS
@@ -167,8 +182,8 @@ class HSR:
     def base_pose(self) -> BasePose:
         """Odometry: base position and heading in the world frame."""
         q = self._sim.data.qpos
-        x, y, t = (float(q[self._qpos[j]]) for j in BASE_JOINTS)
-        return BasePose(x_m=x, y_m=y, yaw_rad=t)
+        x, y, t = self._base_adr
+        return BasePose(x_m=float(q[x]), y_m=float(q[y]), yaw_rad=float(q[t]))
 
     def base_velocity(self) -> NDArray[np.float64]:
         """Measured base velocity (vx [m/s], vy [m/s], wz [rad/s]) in the base frame."""
@@ -186,6 +201,11 @@ class HSR:
         g = self._robot.gripper
         q = float(self._sim.data.qpos[self._qpos[GRIPPER_JOINT]])
         return 2.0 * g.proximal_length_m * math.sin(q) + 2.0 * g.tip_offset_m
+
+    def wrist_force_N(self) -> NDArray[np.float64]:
+        """The wrist sensor's force alone, (3,) [N] (what :meth:`wrist_wrench` has)."""
+        force: NDArray[np.float64] = self._sim.data.sensordata[self._ft_force].copy()
+        return force
 
     def wrist_wrench(self) -> Wrench:
         """The wrist force-torque sensor, in ``wrist_ft_sensor_frame``."""

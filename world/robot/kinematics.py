@@ -84,6 +84,21 @@ class HSRKinematics:
             self._q_index[name] = joint.idx_q
             self._v_index[name] = joint.idx_v
         self._frame_ids = {f.name: i for i, f in enumerate(self.model.frames)}
+        # The vector path (configuration_vector): where each independent joint,
+        # the torso and the fingers sit in q.
+        self._q_independent = np.array(
+            [self._q_index[n] for n in self.joint_names], dtype=np.intp
+        )
+        self._lift_at = self.joint_names.index(ARM_JOINTS[0])
+        self._hand_at = self.joint_names.index(GRIPPER_JOINT)
+        self._q_torso = self._q_index[TORSO_JOINT]
+        left_prox, left_dist, right_prox, right_dist = FINGER_JOINTS
+        self._q_proximal = np.array(
+            [self._q_index[left_prox], self._q_index[right_prox]], dtype=np.intp
+        )
+        self._q_distal = np.array(
+            [self._q_index[left_dist], self._q_index[right_dist]], dtype=np.intp
+        )
         self._column_cache: dict[tuple[str, ...], tuple[list[int], int | None]] = {}
 
     @property
@@ -120,6 +135,35 @@ class HSRKinematics:
             q[self._q_index[dist]] = -hand + DISTAL_PAD_OFFSET_RAD
         return q
 
+    def configuration_vector(self, values: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Pinocchio configuration from the independent joints' positions in order.
+
+        The same ``q`` as :meth:`configuration` gives for the same positions, by
+        index arrays instead of names (the control loop's path).
+
+        Args:
+            values: positions of :attr:`joint_names`, in that order
+                ``(len(joint_names),)`` [m or rad].
+
+        Returns:
+            ``q``, shape ``(model.nq,)``.
+
+        Raises:
+            ValueError: ``values`` has the wrong shape.
+        """
+        if values.shape != self._q_independent.shape:
+            raise ValueError(
+                f"expected {len(self.joint_names)} positions "
+                f"({', '.join(self.joint_names)}), got shape {values.shape}"
+            )
+        q = np.zeros(self.model.nq)
+        q[self._q_independent] = values
+        q[self._q_torso] = TORSO_LIFT_RATIO * values[self._lift_at]
+        hand = values[self._hand_at]
+        q[self._q_proximal] = hand
+        q[self._q_distal] = -hand + DISTAL_PAD_OFFSET_RAD
+        return q
+
     def frame_id(self, frame: str) -> int:
         """Pinocchio frame id of a link, site or alias name."""
         name = _ALIASES.get(frame, frame)
@@ -142,6 +186,22 @@ class HSRKinematics:
         fid = self.frame_id(frame)
         pin.framesForwardKinematics(self.model, self._data, q)
         return np.asarray(self._data.oMf[fid].homogeneous).copy()
+
+    def placement(self, frame: str, q: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Pose of one frame, as :meth:`frame_pose`, placing only that frame.
+
+        Args:
+            frame: a link, site or alias name.
+            q: a configuration from :meth:`configuration`.
+
+        Returns:
+            ``T_world_frame``, shape (4, 4).
+        """
+        fid = self.frame_id(frame)
+        pin.forwardKinematics(self.model, self._data, q)
+        return np.asarray(
+            pin.updateFramePlacement(self.model, self._data, fid).homogeneous
+        )
 
     def frame_jacobian(
         self,

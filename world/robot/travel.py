@@ -9,9 +9,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-from numpy.typing import NDArray
-
 from world.robot.readings import BasePose
 
 __all__ = ("BaseTravel",)
@@ -26,7 +23,7 @@ class BaseTravel:
 
     def __init__(self) -> None:
         self._distance_m = 0.0
-        self._last_xy: NDArray[np.float64] | None = None
+        self._last_xy: tuple[float, float] | None = None
 
     @property
     def distance_m(self) -> float:
@@ -40,7 +37,7 @@ class BaseTravel:
             pose: the base pose now, in the odometry frame.
         """
         self._distance_m = 0.0
-        self._last_xy = np.array([pose.x_m, pose.y_m])
+        self._last_xy = (pose.x_m, pose.y_m)
 
     def update(self, pose: BasePose) -> None:
         """Add the straight-line distance from the last pose to ``pose``.
@@ -48,10 +45,10 @@ class BaseTravel:
         Args:
             pose: the base pose now, in the odometry frame.
         """
-        xy = np.array([pose.x_m, pose.y_m])
+        x, y = pose.x_m, pose.y_m
         if self._last_xy is not None:
-            step = xy - self._last_xy
-            # Same value as np.linalg.norm (sqrt of the dot product) without its
-            # overhead of several microseconds per call on a 2-vector.
-            self._distance_m += math.sqrt(float(step @ step))
-        self._last_xy = xy
+            # Plain floats: numpy's overhead is several microseconds per call on a
+            # 2-vector, and this runs every control period.
+            dx, dy = x - self._last_xy[0], y - self._last_xy[1]
+            self._distance_m += math.sqrt(dx * dx + dy * dy)
+        self._last_xy = (x, y)

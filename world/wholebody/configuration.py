@@ -72,6 +72,7 @@ class ArmConfigurationExecutor(GoalExecutor[ArmConfigurationGoal]):
             )
         super().__init__(context, goal, feedback)
         self._joints = tuple(goal.positions)
+        self._target = np.array([goal.positions[j] for j in self._joints])
         self._start = np.zeros(0)
         self._delta = np.zeros(0)
         self._duration = 1.0
@@ -100,9 +101,8 @@ class ArmConfigurationExecutor(GoalExecutor[ArmConfigurationGoal]):
                 error_m=math.inf,
             )
         joints = self._joints
-        start = hsr.joint_state(joints).positions
-        self._start = np.array([start[j] for j in joints])
-        self._delta = np.array([goal.positions[j] for j in joints]) - self._start
+        self._start = hsr.joint_positions(joints)
+        self._delta = self._target - self._start
         vmax = np.array([hsr.velocity_limit(j) for j in joints])
         amax = np.array([hsr.spec.servos[j].max_acceleration for j in joints])
         span = np.abs(self._delta)
@@ -124,12 +124,11 @@ class ArmConfigurationExecutor(GoalExecutor[ArmConfigurationGoal]):
             its target) when the goal is over, else ``None``.
         """
         goal, hsr, joints = self._goal, self._hsr, self._joints
-        state = hsr.joint_state(joints)
+        current = hsr.joint_positions(joints)
         elapsed = time_s - self._t0
         s = min(1.0, (elapsed + self._period) / self._duration)
         blend, rate = min_jerk(s), min_jerk_rate(s) / self._duration
         planned = self._start + self._delta * blend
-        current = np.array([state.positions[j] for j in joints])
         if s < 1.0:
             command = self._delta * rate + _CONFIG_GAIN * (planned - current)
             hsr.command_joint_velocities(
@@ -137,9 +136,9 @@ class ArmConfigurationExecutor(GoalExecutor[ArmConfigurationGoal]):
             )
         else:
             hsr.command_joint_positions(dict(goal.positions))
-        errors = {j: abs(state.positions[j] - v) for j, v in goal.positions.items()}
-        self._error = error = max(errors.values()) if errors else 0.0
-        T_wg, _ = self._context.grasp_point(self._context.positions())
+        errors = np.abs(current - self._target)
+        self._error = error = float(errors.max()) if errors.size else 0.0
+        T_wg = self._context.grasp_point_pose()
         self._feedback(T_wg[:3, 3], T_wg[:3, 3])
         if error < goal.tolerance:
             return Finish(
@@ -148,22 +147,22 @@ class ArmConfigurationExecutor(GoalExecutor[ArmConfigurationGoal]):
                 error_m=error,
             )
         if elapsed > goal.timeout_s:
-            worst = max(errors, key=lambda j: errors[j])
+            k = int(np.argmax(errors))
             return Finish(
                 outcome=MotionOutcome.TIMEOUT,
-                message=f"{goal.name!r} not reached after {elapsed:.1f} s ({worst} "
-                f"off by {errors[worst]:.3f})",
+                message=f"{goal.name!r} not reached after {elapsed:.1f} s "
+                f"({joints[k]} off by {errors[k]:.3f})",
                 error_m=error,
             )
         if s >= 1.0 and self._stall.stalled(time_s, error):
             # Every target is within its limits (checked at the start), so a joint
             # that stops short is blocked: a collision sensed as following error,
             # the way the real robot's servos detect one.
-            worst = max(errors, key=lambda j: errors[j])
+            k = int(np.argmax(errors))
             return Finish(
                 outcome=MotionOutcome.COLLISION,
-                message=f"{goal.name!r}: {worst} blocked {errors[worst]:.3f} from its "
-                "target (following error)",
+                message=f"{goal.name!r}: {joints[k]} blocked {errors[k]:.3f} from "
+                "its target (following error)",
                 error_m=error,
             )
         return None

@@ -16,13 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from world.robot.kinematics import HSRKinematics
-from world.robot.names import (
-    ARM_JOINTS,
-    BASE_JOINTS,
-    GRASP_SITE,
-    GRIPPER_JOINT,
-    HEAD_JOINTS,
-)
+from world.robot.names import ARM_JOINTS, BASE_JOINTS, GRASP_SITE
 from world.wholebody.ik import DampingParams, WDLSSolver
 from world.wholebody.params import WholeBodyParams
 from world.wholebody.reach import ReachCheck
@@ -32,7 +26,13 @@ if TYPE_CHECKING:
     # robot's spec imports world.wholebody.params).
     from world.robot.hsr import HSR
 
-__all__ = ("ExecutorContext",)
+__all__ = ("ARM_IN_VECTOR", "BASE_YAW_IN_VECTOR", "ExecutorContext")
+
+#: Where the arm joints sit in a :meth:`ExecutorContext.joint_vector` reading (the
+#: kinematics' ``joint_names``: base, arm, head, gripper).
+ARM_IN_VECTOR = slice(3, 3 + len(ARM_JOINTS))
+#: Where the base's heading (``odom_t``) sits in the same reading.
+BASE_YAW_IN_VECTOR = 2
 
 FloatArray = NDArray[np.float64]
 
@@ -81,6 +81,14 @@ class ExecutorContext:
         Returns:
             The context.
         """
+        if (
+            kinematics.joint_names[ARM_IN_VECTOR] != ARM_JOINTS
+            or kinematics.joint_names[BASE_YAW_IN_VECTOR] != BASE_JOINTS[2]
+        ):
+            raise ValueError(
+                f"the kinematics' joints {kinematics.joint_names} do not have the arm "
+                f"at {ARM_IN_VECTOR} and the heading at {BASE_YAW_IN_VECTOR}"
+            )
         limits = {j: hsr.joint_limits(j) for j in ARM_JOINTS}
         joint_weights = np.array([params.joint_weights.get(j, 1.0) for j in ARM_JOINTS])
         solver = WDLSSolver(
@@ -111,17 +119,36 @@ class ExecutorContext:
             Position by joint name [m or rad]; the base as ``odom_x``, ``odom_y``,
             ``odom_t``.
         """
-        state = self.hsr.joint_state((*ARM_JOINTS, *HEAD_JOINTS, GRIPPER_JOINT))
-        pose = self.hsr.base_pose()
-        positions = dict(state.positions)
-        positions.update(
-            {
-                BASE_JOINTS[0]: pose.x_m,
-                BASE_JOINTS[1]: pose.y_m,
-                BASE_JOINTS[2]: pose.yaw_rad,
-            }
-        )
-        return positions
+        names = self.kinematics.joint_names
+        return dict(zip(names, self.joint_vector().tolist(), strict=True))
+
+    def joint_vector(self) -> FloatArray:
+        """The positions of :meth:`positions` as one array (the control loop's read).
+
+        The order is the kinematics' ``joint_names``: base, arm, head, gripper.
+
+        Returns:
+            ``(len(kinematics.joint_names),)`` [m or rad].
+        """
+        return self.hsr.joint_positions(self.kinematics.joint_names)
+
+    def grasp_point_at(self, values: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """:meth:`grasp_point` from a :meth:`joint_vector` reading.
+
+        Args:
+            values: positions in the order of ``kinematics.joint_names``.
+
+        Returns:
+            The pose in the world frame (4, 4) and the Jacobian (6, 5) over the arm
+            joints.
+        """
+        q = self.kinematics.configuration_vector(values)
+        return self.kinematics.pose_and_jacobian(GRASP_SITE, q, ARM_JOINTS)
+
+    def grasp_point_pose(self) -> FloatArray:
+        """Where the grasp point is now (4, 4), without its Jacobian."""
+        q = self.kinematics.configuration_vector(self.joint_vector())
+        return self.kinematics.placement(GRASP_SITE, q)
 
     def grasp_point(
         self, positions: Mapping[str, float]

@@ -26,7 +26,7 @@ import numpy as np
 from world.robot.names import ARM_JOINTS, GRASP_SITE
 from world.rotations import rotation_error, rotation_z
 from world.wholebody._vector import norm
-from world.wholebody.context import ExecutorContext
+from world.wholebody.context import ARM_IN_VECTOR, BASE_YAW_IN_VECTOR, ExecutorContext
 from world.wholebody.executor import Finish, GoalExecutor
 from world.wholebody.goals import FollowMotionGoal, MotionFeedback, MotionOutcome
 from world.wholebody.ik import capability, limit_joint_velocities, split_velocity
@@ -120,8 +120,8 @@ class FollowMotionExecutor(GoalExecutor[FollowMotionGoal]):
             ``unreachable`` (stalled) when the goal is over, else ``None``.
         """
         goal, context, p = self._goal, self._context, self._params
-        positions = context.positions()
-        T_wg, jac = context.grasp_point(positions)
+        values = context.joint_vector()
+        T_wg, jac = context.grasp_point_at(values)
         executed = T_wg[:3, 3]
         R_wf = self._T_world_frame[:3, :3]
         t_wf = self._T_world_frame[:3, 3]
@@ -142,7 +142,7 @@ class FollowMotionExecutor(GoalExecutor[FollowMotionGoal]):
         )
         v_arm, v_base = split_velocity(velocity, m_cap)
         solution = context.solver.solve(jac, np.concatenate([v_arm, omega]))
-        q_arm = np.array([positions[j] for j in ARM_JOINTS])
+        q_arm = values[ARM_IN_VECTOR]
         qd = limit_joint_velocities(
             solution.qd,
             q_arm,
@@ -155,8 +155,10 @@ class FollowMotionExecutor(GoalExecutor[FollowMotionGoal]):
         self._hsr.command_joint_velocities(
             dict(zip(ARM_JOINTS, qd.tolist(), strict=True))
         )
-        # The base never rotates; its share is a world-frame velocity in x-y.
-        yaw = self._hsr.base_pose().yaw_rad
+        # The base never rotates; its share is a world-frame velocity in x-y. The
+        # heading is the odometry read at the top of this period (nothing has
+        # stepped since).
+        yaw = float(values[BASE_YAW_IN_VECTOR])
         v_base_frame = rotation_z(yaw).T @ v_base
         self._hsr.command_base_velocity(
             float(v_base_frame[0]), float(v_base_frame[1]), 0.0

@@ -223,13 +223,33 @@ def limit_joint_velocities(
     Returns:
         The limited velocities ``(n,)``.
     """
-    qd = np.asarray(qd, dtype=np.float64)
-    ratio = np.max(np.abs(qd) / velocity_limit) if qd.size else 0.0
+    # Plain floats: the same IEEE operations as the array expression
+    # np.clip(qd / ratio, min((lower + margin - q) / dt, 0), max((upper - margin -
+    # q) / dt, 0)), without numpy's overhead per call on five joints.
+    v = np.asarray(qd, dtype=np.float64).tolist()
+    ratio = max(
+        [
+            abs(a) / b
+            for a, b in zip(v, np.asarray(velocity_limit).tolist(), strict=True)
+        ],
+        default=0.0,
+    )
     if ratio > 1.0:
-        qd = qd / ratio
-    q_next_max = (upper - margin - q) / dt_s
-    q_next_min = (lower + margin - q) / dt_s
-    return np.clip(qd, np.minimum(q_next_min, 0.0), np.maximum(q_next_max, 0.0))
+        v = [a / ratio for a in v]
+    out = []
+    for a, qi, low, high in zip(
+        v,
+        np.asarray(q).tolist(),
+        np.asarray(lower).tolist(),
+        np.asarray(upper).tolist(),
+        strict=True,
+    ):
+        top = (high - margin - qi) / dt_s
+        bottom = (low + margin - qi) / dt_s
+        top = top if top > 0.0 else 0.0
+        bottom = bottom if bottom < 0.0 else 0.0
+        out.append(bottom if a < bottom else top if a > top else a)
+    return np.array(out)
 
 
 def capability(sigma_min: float, sigma_low: float, sigma_high: float) -> float:

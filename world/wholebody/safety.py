@@ -41,7 +41,7 @@ from numpy.typing import NDArray
 from pydantic import Field
 
 from common import SPEC_CONFIG
-from world.robot.names import ARM_JOINTS
+from world.robot.names import ARM_JOINTS, BASE_JOINTS
 
 if TYPE_CHECKING:
     from world.robot.hsr import HSR
@@ -121,12 +121,14 @@ class SafetyMonitor:
     def __init__(self, hsr: HSR, limits: SafetyLimits) -> None:
         self._hsr = hsr
         self._limits = limits
-        self._wrist0 = hsr.wrist_wrench().force_N.copy()
+        self._wrist0 = hsr.wrist_force_N().tolist()
 
     def wrist_change_N(self) -> float:
         """How much the wrist force has changed since the goal started [N]."""
-        change = self._hsr.wrist_wrench().force_N - self._wrist0
-        return math.sqrt(float(change @ change))
+        fx, fy, fz = self._hsr.wrist_force_N().tolist()
+        x0, y0, z0 = self._wrist0
+        dx, dy, dz = fx - x0, fy - y0, fz - z0
+        return math.sqrt(dx * dx + dy * dy + dz * dz)
 
     def check(self) -> str | None:
         """The reason to stop now, with the sensed value and its limit, or ``None``."""
@@ -174,11 +176,10 @@ class PoseHistory:
 
     def record(self) -> None:
         """Remember the pose now."""
-        pose = self._hsr.base_pose()
         self._poses.append(
             _Pose(
                 arm=self._hsr.joint_positions(ARM_JOINTS),
-                base=np.array([pose.x_m, pose.y_m, pose.yaw_rad]),
+                base=self._hsr.joint_positions(BASE_JOINTS),  # odometry
             )
         )
 

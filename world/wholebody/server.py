@@ -172,8 +172,7 @@ class WholeBodyServer:
 
     def grasp_point_world(self) -> FloatArray:
         """Where the grasp point is now, from the joint states (3,) [m]."""
-        T_wg, _ = self._context.grasp_point(self._context.positions())
-        return T_wg[:3, 3].copy()
+        return self._context.grasp_point_pose()[:3, 3].copy()
 
     def send_goal(self, goal: Goal) -> None:
         """Start a goal; a running goal is preempted first.
