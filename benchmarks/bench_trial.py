@@ -39,6 +39,8 @@ from typing import Any
 
 import numpy as np
 
+# world before mujoco: it picks MuJoCo's headless GL backend (MUJOCO_GL).
+import world  # noqa: F401
 from common import REPO_ROOT
 
 #: (task, scene, object, seed): the baseline's grasp at each table, a round and a
@@ -90,11 +92,10 @@ class _Steps:
     recording: bool = False
 
 
-def _instrument(clock: _Clock, steps: _Steps) -> None:
-    # world first: it sets the headless GL backend before mujoco is imported.
+def _instrument(clock: _Clock, steps: _Steps) -> list[tuple[Any, str, Any]]:
+    """Wrap the components' entry points; returns what to restore afterwards."""
     import mujoco
 
-    import world  # noqa: F401
     from world.perception.perception import Perception
     from world.referee import Referee
     from world.render import RenderPool
@@ -109,6 +110,11 @@ def _instrument(clock: _Clock, steps: _Steps) -> None:
             steps.calls.append((data.ctrl.copy(), data.act.copy(), nstep))
         mj_step(model, data, nstep)
 
+    undo: list[tuple[Any, str, Any]] = [
+        (mujoco, "mj_step", mj_step),
+        (mujoco, "mj_forward", mujoco.mj_forward),
+        (hsr_module, "apply_depth_model", hsr_module.apply_depth_model),
+    ]
     mujoco.mj_step = clock.wrap("physics", step)
     mujoco.mj_forward = clock.wrap("physics", mujoco.mj_forward)
     patches: tuple[tuple[type, str, str], ...] = (
@@ -122,10 +128,12 @@ def _instrument(clock: _Clock, steps: _Steps) -> None:
         (Perception, "detect", "perception"),
     )
     for cls, name, component in patches:
+        undo.append((cls, name, getattr(cls, name)))
         setattr(cls, name, clock.wrap(component, getattr(cls, name)))
     hsr_module.apply_depth_model = clock.wrap(  # type: ignore[attr-defined]
         "depth model", hsr_module.apply_depth_model
     )
+    return undo
 
 
 def _replay(
@@ -163,7 +171,15 @@ def main() -> None:
     """Print each case's trial and physics-only wall time and the breakdown."""
     clock = _Clock()
     steps = _Steps(calls=[])
-    _instrument(clock, steps)
+    undo = _instrument(clock, steps)
+    try:
+        _measure(clock, steps)
+    finally:  # the other benchmarks of this process run unwrapped
+        for owner, name, original in undo:
+            setattr(owner, name, original)
+
+
+def _measure(clock: _Clock, steps: _Steps) -> None:
 
     from executive.trial.request import TrialRequest
     from executive.trial.rig import cached_rig

@@ -1,16 +1,25 @@
 """The whole-body server's control tick against mink on the same model.
 
-Lucy's tick (a follow-motion goal's step, ``world.wholebody.follow``): Pinocchio
-kinematics of the grasp point (configuration, pose, 6x5 arm Jacobian), the SVD for
-sigma_min, the WDLS solve and the m_cap split with joint limits. Beside it, in the
-same process, mink (PyPI ``mink``, a QP-based differential IK on MuJoCo) solves the
-same step: a frame task on ``grasp_point`` (position cost 1, orientation cost 0.1,
-the same weighting) on the same ``hsrb.xml``, with every non-arm DOF frozen, one
+Lucy's tick is what a follow-motion goal's step computes
+(``world.wholebody.follow``), each piece as the executor calls it: the joint
+reading to a Pinocchio configuration, the grasp point's pose and 6x5 arm Jacobian,
+sigma_min of the position rows, the WDLS solve (the context's pre-built
+``WDLSSolver``) and the m_cap split with joint limits. Beside it, in the same
+process, mink (PyPI ``mink``, a QP-based differential IK on MuJoCo) solves the same
+step: a frame task on ``grasp_point`` (position cost 1, orientation cost 0.1, the
+same weighting) on the same ``hsrb.xml``, with every non-arm DOF frozen, one
 control period (10 ms), solver daqp. Both start from the same 200 configurations
 around the dining pregrasp with the same target 5 cm ahead.
 
 Also timed: one full ``WholeBodyServer.update`` inside a running simulation (what a
-control tick costs the campaign).
+control tick costs the campaign: the safety stop, the pose history, the travel,
+the executor's step with its feedback and commands), following a straight line
+and following the grasp primitive the trials use (a DMP stepped each period).
+
+Issue #17's targets: the tick at most 50 us, a server update at most 80 us, and
+at least 10x faster than mink's solve in the same run.
+
+    python -m benchmarks wholebody
 """
 
 from __future__ import annotations
@@ -22,6 +31,9 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from common import REPO_ROOT
+from primitives import DMPStepper
+from primitives.primitive_file import load_primitive
 from world import HSR, Sim
 from world.robot.kinematics import HSRKinematics
 from world.robot.names import ARM_JOINTS, GRASP_SITE, HSRB_MJCF
@@ -29,12 +41,14 @@ from world.rotations import rotation_error
 from world.wholebody.goals import ArmConfigurationGoal, FollowMotionGoal, GoalState
 from world.wholebody.ik import (
     DampingParams,
+    WDLSSolver,
     capability,
     limit_joint_velocities,
+    smallest_singular_value,
     split_velocity,
 )
-from world.wholebody.ik import wdls as wdls_solve
 from world.wholebody.linear_motion import LinearMotion
+from world.wholebody.motion import MotionSource
 from world.wholebody.server import WholeBodyServer
 
 N_CONFIGS = 200
@@ -70,32 +84,35 @@ def _best_per_call(fn: Callable[[int], Any], n: int) -> float:
 
 def _lucy(configs: list[dict[str, float]]) -> dict[str, float]:
     kin = HSRKinematics()
-    damping = DampingParams(lambda_max=0.04, epsilon=0.04)
-    weights = np.array([1, 1, 1, 0.1, 0.1, 0.1], dtype=float)
-    lower = np.array([-np.inf] * 5)
-    upper = np.array([np.inf] * 5)
+    solver = WDLSSolver(
+        6,
+        len(ARM_JOINTS),
+        task_weights=np.array([1, 1, 1, 0.1, 0.1, 0.1], dtype=float),
+        damping=DampingParams(lambda_max=0.04, epsilon=0.04),
+    )
+    lower = np.full(5, -np.inf)
+    upper = np.full(5, np.inf)
     vmax = np.array([0.15, 1.0, 1.0, 1.0, 1.0])
-    qs = [kin.configuration(c) for c in configs]
+    names = kin.joint_names
+    readings = [np.array([c.get(j, 0.0) for j in names]) for c in configs]
+    qs = [kin.configuration_vector(v) for v in readings]
     poses = [kin.frame_pose(GRASP_SITE, q) for q in qs]
     targets = [T[:3, 3] + np.array([0.05, 0.0, 0.0]) for T in poses]
     jacs = [kin.frame_jacobian(GRASP_SITE, q, ARM_JOINTS) for q in qs]
+    tasks = [
+        np.concatenate([5.0 * (targets[i] - poses[i][:3, 3]), np.zeros(3)])
+        for i in range(len(configs))
+    ]
 
     def kinematics(i: int) -> None:
-        q = kin.configuration(configs[i])
-        kin.frame_pose(GRASP_SITE, q)
-        kin.frame_jacobian(GRASP_SITE, q, ARM_JOINTS)
+        q = kin.configuration_vector(readings[i])
+        kin.pose_and_jacobian(GRASP_SITE, q, ARM_JOINTS)
 
-    def svd(i: int) -> None:
-        np.linalg.svd(jacs[i][:3], compute_uv=False)
+    def sigma(i: int) -> None:
+        smallest_singular_value(jacs[i][:3])
 
     def ik(i: int) -> None:
-        task = np.concatenate(
-            [
-                5.0 * (targets[i] - poses[i][:3, 3]),
-                rotation_error(poses[i][:3, :3], poses[i][:3, :3]),
-            ]
-        )
-        wdls_solve(jacs[i], task, task_weights=weights, damping=damping)
+        solver.solve(jacs[i], tasks[i])
 
     def split(i: int) -> None:
         m_cap = capability(0.1, 0.06, 0.12)
@@ -110,25 +127,25 @@ def _lucy(configs: list[dict[str, float]]) -> dict[str, float]:
         )
 
     def full(i: int) -> None:
-        q = kin.configuration(configs[i])
-        T = kin.frame_pose(GRASP_SITE, q)
-        jac = kin.frame_jacobian(GRASP_SITE, q, ARM_JOINTS)
-        sigma = float(np.linalg.svd(jac[:3], compute_uv=False)[-1])
+        values = readings[i]
+        q = kin.configuration_vector(values)
+        T, jac = kin.pose_and_jacobian(GRASP_SITE, q, ARM_JOINTS)
+        sigma_min = smallest_singular_value(jac[:3])
         v_arm, _ = split_velocity(
-            5.0 * (targets[i] - T[:3, 3]), capability(sigma, 0.06, 0.12)
+            5.0 * (targets[i] - T[:3, 3]), capability(sigma_min, 0.06, 0.12)
         )
         task = np.concatenate(
             [v_arm, 2.0 * rotation_error(poses[i][:3, :3], T[:3, :3])]
         )
-        qd = wdls_solve(jac, task, task_weights=weights, damping=damping).qd
+        qd = solver.solve(jac, task).qd
         limit_joint_velocities(
-            qd, np.zeros(5), lower=lower, upper=upper, velocity_limit=vmax, dt_s=DT_S
+            qd, values[3:8], lower=lower, upper=upper, velocity_limit=vmax, dt_s=DT_S
         )
 
     n = len(configs)
     return {
         "kinematics": _best_per_call(kinematics, n),
-        "svd": _best_per_call(svd, n),
+        "sigma_min": _best_per_call(sigma, n),
         "ik (wdls)": _best_per_call(ik, n),
         "split + limits": _best_per_call(split, n),
         "tick total": _best_per_call(full, n),
@@ -177,7 +194,7 @@ def _mink(configs: list[dict[str, float]]) -> float:
     return _best_per_call(step, len(configs))
 
 
-def _server_update() -> float:
+def _server_update(primitive: bool) -> float:
     sim = Sim.load("dining_table", "noodle_box")
     hsr = HSR(sim)
     server = WholeBodyServer(sim, hsr)
@@ -187,9 +204,13 @@ def _server_update() -> float:
         sim.advance(0.1)
     assert server.feedback is not None
     goal = server.feedback.executed_world + np.array([0.15, 0.0, -0.05])
-    server.send_goal(
-        FollowMotionGoal(motion=LinearMotion(), goal_world=goal, duration_s=4.0)
-    )
+    motion: MotionSource = LinearMotion()
+    if primitive:
+        dmp = load_primitive(
+            REPO_ROOT / "configs/primitives/sideways_grasp_dining.yaml"
+        )
+        motion = DMPStepper(dmp.subset(("x", "y", "z")))
+    server.send_goal(FollowMotionGoal(motion=motion, goal_world=goal, duration_s=4.0))
     steps = round(server.period_s / sim.timestep_s)
     times = []
     while server.state is GoalState.ACTIVE:
@@ -202,19 +223,27 @@ def _server_update() -> float:
 
 
 def main() -> None:
+    """Print the tick's pieces, mink's solve and the server update, with ratios."""
     rng = np.random.default_rng(0)
     configs = _configs(rng)
     lucy = _lucy(configs)
     mink_us = _mink(configs)
-    server_us = _server_update()
+    line_us = _server_update(primitive=False)
+    dmp_us = _server_update(primitive=True)
     print(f"per control tick, best of {REPEATS} over {N_CONFIGS} configurations [us]")
-    print(f"{'piece':<28} {'lucy':>10}")
+    print(f"{'piece':<34} {'lucy':>8}  target")
     for name, value in lucy.items():
-        print(f"{name:<28} {value:>10.1f}")
-    print(f"{'mink solve_ik (daqp)':<28} {mink_us:>10.1f}")
-    print(f"{'WholeBodyServer.update':<28} {server_us:>10.1f}   (median, running sim)")
+        target = "  <= 50" if name == "tick total" else ""
+        print(f"{name:<34} {value:>8.1f}{target}")
+    print(f"{'mink solve_ik (daqp)':<34} {mink_us:>8.1f}")
+    running = "(median, running sim)"
+    print(f"{'WholeBodyServer.update, line':<34} {line_us:>8.1f}  <= 80 {running}")
+    print(f"{'WholeBodyServer.update, primitive':<34} {dmp_us:>8.1f}  {running}")
     print(f"ratio mink / lucy tick total: {mink_us / lucy['tick total']:.1f}x")
-    print(f"ratio mink / lucy server update: {mink_us / server_us:.2f}x")
+    print(
+        f"ratio mink / lucy server update: {mink_us / line_us:.1f}x (line), "
+        f"{mink_us / dmp_us:.1f}x (primitive); target >= 10x"
+    )
 
 
 if __name__ == "__main__":

@@ -27,6 +27,7 @@ box, centroid and surface.
 from __future__ import annotations
 
 import enum
+import functools
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -248,6 +249,22 @@ def load_approach(name_or_path: str | Path) -> ApproachSpec:
             raise UnknownNameError(
                 "approach", str(name_or_path), available_approaches()
             )
+    try:
+        stat = path.stat()
+    except OSError:
+        stat = None  # load_yaml reports the missing or unreadable file
+    if stat is None:
+        return _parse_approach(path, path, 0, 0)
+    # Every trial builds its tree, and each plan_grasp node loads its approaches:
+    # parsed once per file version (its size and modification time) per process.
+    return _parse_approach(path, path.resolve(), stat.st_mtime_ns, stat.st_size)
+
+
+@functools.lru_cache(maxsize=64)
+def _parse_approach(
+    path: Path, resolved: Path, mtime_ns: int, size: int
+) -> ApproachSpec:
+    del resolved, mtime_ns, size  # the cache key: a changed file is read again
     data = load_yaml(path, what="approach file")
     spec = parse_spec(ApproachSpec, data, source=path, what="approach file")
     if spec.name != path.stem:

@@ -27,7 +27,9 @@ def rotation_error(R_desired: FloatArray, R_current: FloatArray) -> FloatArray:
         The error (3,) [rad]: its direction is the axis, its norm the angle.
     """
     R = R_desired @ R_current.T
-    cos = max(-1.0, min(1.0, 0.5 * (float(np.trace(R)) - 1.0)))
+    # The trace as np.trace sums it (in order), without its call overhead.
+    (r00, _, _), (_, r11, _), (_, _, r22) = R.tolist()
+    cos = max(-1.0, min(1.0, 0.5 * (r00 + r11 + r22 - 1.0)))
     angle = math.acos(cos)
     axis = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
     sin = math.sin(angle)

@@ -9,8 +9,10 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass
+from pathlib import Path
 
 from primitives import PrimitiveLibrary
+from primitives.library import default_library_path
 from skills.context import RobotHandles
 from world import HSR, HSRKinematics, Sim
 from world.perception import Perception
@@ -67,7 +69,7 @@ def build_rig(scene: str, obj: str, library: str | None = None) -> Rig:
         hsr=hsr,
         server=server,
         perception=Perception(),
-        library=PrimitiveLibrary.load(library),
+        library=_library(library),
         kinematics=kinematics,
     )
     return Rig(
@@ -78,6 +80,34 @@ def build_rig(scene: str, obj: str, library: str | None = None) -> Rig:
         robot=robot,
         referee=Referee(sim),
     )
+
+
+def _library(path: str | None) -> PrimitiveLibrary:
+    """The primitive library, read once per version of its files per process.
+
+    A library does not change after loading, so the rigs of one process share it
+    (reading and validating the primitive files costs about 0.25 s per rig). The
+    key holds the size and modification time of the library file and of every
+    YAML file beside it (where its primitive files are): an edited file is read
+    again.
+    """
+    file = Path(path) if path is not None else default_library_path()
+    try:
+        versions = tuple(
+            (p.name, p.stat().st_mtime_ns, p.stat().st_size)
+            for p in sorted({file, *file.parent.glob("*.yaml")})
+        )
+    except OSError:
+        return PrimitiveLibrary.load(path)  # it reports the missing file
+    return _cached_library(path, str(file.resolve()), versions)
+
+
+@functools.lru_cache(maxsize=4)
+def _cached_library(
+    path: str | None, resolved: str, versions: tuple[tuple[str, int, int], ...]
+) -> PrimitiveLibrary:
+    del resolved, versions  # the cache key
+    return PrimitiveLibrary.load(path)
 
 
 def cached_rig(scene: str, obj: str, library: str | None = None) -> Rig:

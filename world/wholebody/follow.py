@@ -29,7 +29,12 @@ from world.wholebody._vector import norm
 from world.wholebody.context import ARM_IN_VECTOR, BASE_YAW_IN_VECTOR, ExecutorContext
 from world.wholebody.executor import Finish, GoalExecutor
 from world.wholebody.goals import FollowMotionGoal, MotionFeedback, MotionOutcome
-from world.wholebody.ik import capability, limit_joint_velocities, split_velocity
+from world.wholebody.ik import (
+    capability,
+    limit_joint_velocities,
+    smallest_singular_value,
+    split_velocity,
+)
 from world.wholebody.stall import StallDetector
 
 __all__ = ("FollowMotionExecutor",)
@@ -136,7 +141,7 @@ class FollowMotionExecutor(GoalExecutor[FollowMotionGoal]):
         omega_norm = norm(omega)
         if omega_norm > p.max_rotation_speed_radps:
             omega *= p.max_rotation_speed_radps / omega_norm
-        sigma_min = float(np.linalg.svd(jac[:3], compute_uv=False)[-1])
+        sigma_min = smallest_singular_value(jac[:3])
         m_cap = (
             capability(sigma_min, p.sigma_low, p.sigma_high) if goal.use_base else 1.0
         )

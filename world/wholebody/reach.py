@@ -18,7 +18,7 @@ from numpy.typing import NDArray
 from world.robot.kinematics import HSRKinematics
 from world.robot.names import ARM_JOINTS, BASE_JOINTS, GRASP_SITE
 from world.rotations import rotation_error
-from world.wholebody.ik import DampingParams, wdls
+from world.wholebody.ik import DampingParams, WDLSSolver
 
 __all__ = ("ReachCheck", "ReachResult")
 
@@ -74,6 +74,7 @@ class ReachCheck:
         self._limits = dict(limits)
         self._iterations = iterations
         self._damping = DampingParams(lambda_max=0.05, epsilon=0.05)
+        self._solvers: dict[tuple[str, ...], WDLSSolver] = {}
 
     def check(
         self,
@@ -112,6 +113,20 @@ class ReachCheck:
         assert best is not None
         return best
 
+    def _solver(self, joints: Sequence[str]) -> WDLSSolver:
+        """The search's WDLS over ``joints``, built once (validation is not free)."""
+        key = tuple(joints)
+        solver = self._solvers.get(key)
+        if solver is None:
+            solver = WDLSSolver(
+                6,
+                len(key),
+                task_weights=np.array([1.0, 1.0, 1.0, *([_ORIENTATION_WEIGHT] * 3)]),
+                damping=self._damping,
+            )
+            self._solvers[key] = solver
+        return solver
+
     def _search(
         self,
         positions: Mapping[str, float],
@@ -125,11 +140,13 @@ class ReachCheck:
         joints: Sequence[str] = (
             (*BASE_JOINTS[:2], *ARM_JOINTS) if use_base else tuple(ARM_JOINTS)
         )
-        weights = np.array([1.0, 1.0, 1.0, *([_ORIENTATION_WEIGHT] * 3)])
+        solver = self._solver(joints)
         error = np.inf
         for _ in range(self._iterations):
             q = self._kin.configuration(state)
-            T = self._kin.frame_pose(GRASP_SITE, q)
+            # One kinematics pass for the pose and the Jacobian (the same numbers
+            # as frame_pose and frame_jacobian, which each ran it).
+            T, jac = self._kin.pose_and_jacobian(GRASP_SITE, q, joints)
             delta = np.asarray(goal_world) - T[:3, 3]
             error = float(np.linalg.norm(delta))
             if error < 0.5 * tolerance_m:
@@ -137,13 +154,7 @@ class ReachCheck:
             rot = np.zeros(3)
             if orientation_world is not None:
                 rot = rotation_error(orientation_world, T[:3, :3])
-            jac = self._kin.frame_jacobian(GRASP_SITE, q, joints)
-            step = wdls(
-                jac,
-                np.concatenate([delta, rot]),
-                task_weights=weights,
-                damping=self._damping,
-            ).qd
+            step = solver.solve(jac, np.concatenate([delta, rot])).qd
             for name, dq in zip(joints, step, strict=True):
                 value = state.get(name, 0.0) + _STEP * float(dq)
                 if name in self._limits:

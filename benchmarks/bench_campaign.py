@@ -1,0 +1,93 @@
+"""Campaign throughput: the baseline campaign on one worker and on two, side by side.
+
+Runs trials of ``configs/campaigns/table1_lucy.yaml`` (the 300-trial Table 1
+campaign of the baseline tree) through the campaign runner (the process pool the
+``lucy campaign`` command uses, no recordings) into temporary directories, first
+on one worker, then on two, and prints the wall time, the throughput and the
+two-worker speed-up. Issue #17's targets: the 300 trials in at most 90 s on two
+workers, and two workers at least 1.8x one.
+
+By default it runs a subset that keeps the campaign's shape (every trial of the
+first ``LUCY_BENCH_CELLS`` cells, 6 unless set: ten seeds per cell, so each worker
+builds a rig per cell as in the full campaign) and projects the 300-trial time from
+the two-worker throughput; ``LUCY_BENCH_CAMPAIGN=full`` runs all 300 trials (about
+ten minutes for both runs).
+
+    python -m benchmarks campaign
+    LUCY_BENCH_CAMPAIGN=full python -m benchmarks campaign
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+import tempfile
+from pathlib import Path
+
+from common import REPO_ROOT
+from executive.campaign import load_campaign, plan_trials, run_campaign
+from executive.campaign.worker import run_campaign_trial
+from executive.trial.request import TrialRequest
+
+CAMPAIGN = REPO_ROOT / "configs" / "campaigns" / "table1_lucy.yaml"
+
+
+def _trials() -> tuple[tuple[TrialRequest, ...], int]:
+    spec = load_campaign(CAMPAIGN)
+    trials = plan_trials(spec, CAMPAIGN)
+    if os.environ.get("LUCY_BENCH_CAMPAIGN") == "full":
+        return trials, len(trials)
+    cells = int(os.environ.get("LUCY_BENCH_CELLS", "6"))
+    # Spread the cells over both scenes: objects in turn, each on both tables.
+    per_cell = len(spec.seeds)
+    by_cell: dict[tuple[str, str], list[TrialRequest]] = {}
+    for trial in trials:
+        by_cell.setdefault((trial.scene, trial.object), []).append(trial)
+    chosen = [
+        (scene, obj)
+        for obj in spec.objects[: (cells + 1) // 2]
+        for scene in spec.scenes
+    ][:cells]
+    subset = tuple(t for cell in chosen for t in by_cell[cell])
+    assert len(subset) == cells * per_cell
+    return subset, len(trials)
+
+
+def _run(trials: tuple[TrialRequest, ...], workers: int) -> float:
+    with tempfile.TemporaryDirectory(prefix="lucy-bench-campaign-") as out:
+        summary = run_campaign(
+            trials,
+            Path(out),
+            trial_fn=functools.partial(run_campaign_trial, keep_rrd="none"),
+            workers=workers,
+            progress=False,
+        )
+        if summary.errors:
+            raise RuntimeError(f"{summary.errors} trials raised; see {out}")
+        return summary.wall_time_s
+
+
+def main() -> None:
+    """Print one-worker and two-worker wall time and throughput."""
+    trials, total = _trials()
+    print(
+        f"{len(trials)} trials of {CAMPAIGN.relative_to(REPO_ROOT)} "
+        f"({'all' if len(trials) == total else f'a subset of {total}'}), "
+        "process pool, no recordings"
+    )
+    print(f"{'workers':>8} {'wall [s]':>9} {'trials/s':>9} {f'{total} trials [s]':>16}")
+    rates = {}
+    for workers in (1, 2):
+        wall = _run(trials, workers)
+        rates[workers] = len(trials) / wall
+        projected = total / rates[workers]
+        print(f"{workers:>8} {wall:>9.1f} {rates[workers]:>9.2f} {projected:>16.1f}")
+    print(
+        f"two workers / one: {rates[2] / rates[1]:.2f}x (target >= 1.8x); "
+        f"{total} trials on two workers: {total / rates[2]:.1f} s (target <= 90 s)"
+        + ("" if len(trials) == total else ", projected from the subset")
+    )
+
+
+if __name__ == "__main__":
+    main()
