@@ -12,6 +12,7 @@ from __future__ import annotations
 import concurrent.futures as cf
 import contextlib
 import multiprocessing
+import queue
 import sys
 import time
 import traceback
@@ -19,7 +20,7 @@ from collections.abc import Callable, Iterable
 from contextlib import AbstractContextManager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
 from tqdm import tqdm
 
@@ -212,6 +213,30 @@ def _run_locked(
     )
 
 
+def _cells(trials: list[TrialRequest]) -> list[list[TrialRequest]]:
+    """The trials grouped by rig (scene, object, library), in campaign order."""
+    cells: dict[tuple[str, str, Path | None], list[TrialRequest]] = {}
+    for trial in trials:
+        cells.setdefault((trial.scene, trial.object, trial.library), []).append(trial)
+    return list(cells.values())
+
+
+#: The worker's end of the results queue (set by :func:`_init_worker`).
+_results: Any = None
+
+
+def _init_worker(results: Any) -> None:
+    global _results  # noqa: PLW0603 - a process pool worker's one shared handle
+    _results = results
+
+
+def _run_cell(trial_fn: TrialFn, trials: list[TrialRequest]) -> int:
+    """In a worker: one rig's trials in order, each result sent as it finishes."""
+    for trial in trials:
+        _results.put(_safe_run(trial_fn, trial))
+    return len(trials)
+
+
 def _run_pool(
     pending: list[TrialRequest],
     trial_fn: TrialFn,
@@ -220,28 +245,80 @@ def _run_pool(
 ) -> None:
     """Local process pool; a dead worker breaks the pool, which is rebuilt.
 
-    When a worker dies every trial still in the pool fails with it, so none can be
-    blamed yet: those trials are run again one at a time, each alone in the pool,
-    where a death can only be the running trial's. A trial that kills its worker
-    :data:`_MAX_CRASHES` times alone is recorded as an error.
+    A worker takes a whole cell (the trials of one scene and object) at a time, so
+    each rig is built by one worker only (building one costs about as much as a
+    trial), and sends each trial's result the moment it finishes, so nothing done
+    is lost. When a worker dies every cell still in the pool fails with it, so none
+    can be blamed yet: the trials without a result are run again one at a time,
+    each alone in the pool, where a death can only be the running trial's. A trial
+    that kills its worker :data:`_MAX_CRASHES` times alone is recorded as an error.
     """
     # spawn, not fork: MuJoCo's GL contexts and threads do not survive a fork.
     context = multiprocessing.get_context("spawn")
+    # A manager's queue, not a pipe: a put returns once the result is with the
+    # manager, so a worker that dies cannot leave half a message behind.
+    with context.Manager() as manager:
+        _run_cells(
+            pending, trial_fn, workers, record, context=context, results=manager.Queue()
+        )
+
+
+def _run_cells(
+    pending: list[TrialRequest],
+    trial_fn: TrialFn,
+    workers: int,
+    record: Callable[[TrialResult], None],
+    *,
+    context: Any,
+    results: Any,
+) -> None:
+    """:func:`_run_pool`'s work, with the spawn context and the results queue."""
+    recorded: set[str] = set()
+
+    def take(timeout_s: float) -> bool:
+        try:
+            result = results.get(timeout=timeout_s)
+        except queue.Empty:
+            return False
+        recorded.add(result.trial_id)
+        record(result)
+        return True
+
     suspects: list[TrialRequest] = []
-    with cf.ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
-        futures = {pool.submit(_safe_run, trial_fn, t): t for t in pending}
-        for future in cf.as_completed(futures):
-            try:
-                record(future.result())
-            except cf.process.BrokenProcessPool:
-                suspects.append(futures[future])
+    with cf.ProcessPoolExecutor(
+        max_workers=workers,
+        mp_context=context,
+        initializer=_init_worker,
+        initargs=(results,),
+    ) as pool:
+        futures = {
+            pool.submit(_run_cell, trial_fn, cell): cell for cell in _cells(pending)
+        }
+        running = set(futures)
+        broken: list[list[TrialRequest]] = []
+        while running:
+            take(0.05)
+            done, running = cf.wait(running, timeout=0)
+            for future in done:
+                try:
+                    future.result()
+                except cf.process.BrokenProcessPool:
+                    broken.append(futures[future])
+        finished = {t.trial_id for f in futures for t in futures[f]} - {
+            t.trial_id for cell in broken for t in cell
+        }
+        while not finished <= recorded:
+            take(1.0)
+    while take(0.2):  # what the broken workers sent before they died
+        pass
+    suspects = [t for cell in broken for t in cell if t.trial_id not in recorded]
     crashes: dict[str, int] = {}
     while suspects:
         trial = suspects[0]
-        with cf.ProcessPoolExecutor(max_workers=1, mp_context=context) as pool:
+        with cf.ProcessPoolExecutor(max_workers=1, mp_context=context) as single:
             while suspects and suspects[0] is trial:
                 try:
-                    result = pool.submit(_safe_run, trial_fn, trial).result()
+                    result = single.submit(_safe_run, trial_fn, trial).result()
                 except cf.process.BrokenProcessPool:
                     crashes[trial.trial_id] = crashes.get(trial.trial_id, 0) + 1
                     if crashes[trial.trial_id] >= _MAX_CRASHES:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import os
 
 from executive.recording.motion_trace import MotionPaths
@@ -83,3 +84,9 @@ class Interrupt:
         if self.calls > self.n:
             raise KeyboardInterrupt
         return seeded_trial(trial)
+
+
+def pid_trial(trial: TrialRequest) -> TrialRecord:
+    """Notes which process ran the trial: its pid as the record's tick count."""
+    record = seeded_trial(trial)
+    return dataclasses.replace(record, ticks=os.getpid())

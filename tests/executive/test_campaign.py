@@ -16,7 +16,12 @@ from executive.campaign import (
     run_campaign,
 )
 from executive.trial import TrialError, TrialRecord
-from tests.executive.campaign_fns import Interrupt, crashing_trial, seeded_trial
+from tests.executive.campaign_fns import (
+    Interrupt,
+    crashing_trial,
+    pid_trial,
+    seeded_trial,
+)
 
 
 def _campaign(tmp_path: Path, seeds: str = "[0, 1, 2, 3]") -> Path:
@@ -107,6 +112,20 @@ def test_crashed_trials_become_errors_and_the_rest_run(tmp_path: Path) -> None:
     # Errors are not "finished": a second run retries them.
     again = run_campaign(trials, out, trial_fn=seeded_trial, progress=False)
     assert again.ran == 2
+
+
+def test_each_cell_runs_in_one_worker(tmp_path: Path) -> None:
+    # A worker takes a whole cell (one scene and object): each rig is built once.
+    _, trials = _plan(tmp_path)
+    out = tmp_path / "out"
+    run_campaign(trials, out, trial_fn=pid_trial, workers=2, progress=False)
+    results = read_results(out / "trials.jsonl")
+    assert _ids(results) == sorted(t.trial_id for t in trials)
+    workers_of: dict[tuple[str, str], set[int]] = {}
+    for r in results:
+        workers_of.setdefault((r.scene, r.object), set()).add(r.ticks)
+    assert len(workers_of) == 4
+    assert all(len(pids) == 1 for pids in workers_of.values()), workers_of
 
 
 def _outcomes(path: Path) -> dict[str, tuple]:
