@@ -221,6 +221,16 @@ def _cells(trials: list[TrialRequest]) -> list[list[TrialRequest]]:
     return list(cells.values())
 
 
+def _batches(cells: list[list[TrialRequest]], workers: int) -> list[list[TrialRequest]]:
+    """What the workers take: whole cells, then the last cells trial by trial.
+
+    Whole cells build each rig once; the last ``workers`` cells are shared one
+    trial at a time so that no worker idles while another finishes a cell.
+    """
+    whole = max(0, len(cells) - workers)
+    return [*cells[:whole], *([t] for cell in cells[whole:] for t in cell)]
+
+
 #: The worker's end of the results queue (set by :func:`_init_worker`).
 _results: Any = None
 
@@ -247,9 +257,10 @@ def _run_pool(
 
     A worker takes a whole cell (the trials of one scene and object) at a time, so
     each rig is built by one worker only (building one costs about as much as a
-    trial), and sends each trial's result the moment it finishes, so nothing done
-    is lost. When a worker dies every cell still in the pool fails with it, so none
-    can be blamed yet: the trials without a result are run again one at a time,
+    trial); the last cells are shared trial by trial (:func:`_batches`). A worker
+    sends each trial's result the moment it finishes, so nothing done is lost.
+    When a worker dies every batch still in the pool fails with it, so none can be
+    blamed yet: the trials without a result are run again one at a time,
     each alone in the pool, where a death can only be the running trial's. A trial
     that kills its worker :data:`_MAX_CRASHES` times alone is recorded as an error.
     """
@@ -292,7 +303,8 @@ def _run_cells(
         initargs=(results,),
     ) as pool:
         futures = {
-            pool.submit(_run_cell, trial_fn, cell): cell for cell in _cells(pending)
+            pool.submit(_run_cell, trial_fn, batch): batch
+            for batch in _batches(_cells(pending), workers)
         }
         running = set(futures)
         broken: list[list[TrialRequest]] = []
