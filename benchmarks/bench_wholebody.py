@@ -37,7 +37,8 @@ from primitives.primitive_file import load_primitive
 from world import HSR, Sim
 from world.robot.kinematics import HSRKinematics
 from world.robot.names import ARM_JOINTS, GRASP_SITE, HSRB_MJCF
-from world.rotations import rotation_error
+from world.rotations import rotation_error, rotation_z
+from world.wholebody._follow_kernel import follow_arithmetic
 from world.wholebody.goals import ArmConfigurationGoal, FollowMotionGoal, GoalState
 from world.wholebody.ik import (
     DampingParams,
@@ -93,61 +94,58 @@ def _lucy(configs: list[dict[str, float]]) -> dict[str, float]:
     lower = np.full(5, -np.inf)
     upper = np.full(5, np.inf)
     vmax = np.array([0.15, 1.0, 1.0, 1.0, 1.0])
+    gains = np.array([5.0, 0.15, 2.0, 0.8, 0.06, 0.12, DT_S, 0.005])
+    frame = np.eye(4)
+    zero = np.zeros(3)
     names = kin.joint_names
     readings = [np.array([c.get(j, 0.0) for j in names]) for c in configs]
     qs = [kin.configuration_vector(v) for v in readings]
     poses = [kin.frame_pose(GRASP_SITE, q) for q in qs]
     targets = [T[:3, 3] + np.array([0.05, 0.0, 0.0]) for T in poses]
     jacs = [kin.frame_jacobian(GRASP_SITE, q, ARM_JOINTS) for q in qs]
-    tasks = [
-        np.concatenate([5.0 * (targets[i] - poses[i][:3, 3]), np.zeros(3)])
-        for i in range(len(configs))
-    ]
+    held = [T[:3, :3].copy() for T in poses]
 
     def kinematics(i: int) -> None:
         q = kin.configuration_vector(readings[i])
         kin.pose_and_jacobian(GRASP_SITE, q, ARM_JOINTS)
 
-    def sigma(i: int) -> None:
-        smallest_singular_value(jacs[i][:3])
+    def compiled(i: int) -> None:
+        T = poses[i]
+        follow_arithmetic(
+            jacs[i], T[:3, 3], targets[i], zero, frame, held[i], T[:3, :3], 0.0,
+            True, readings[i][3:8], lower, upper, vmax, gains,
+            *solver.kernel_arguments,
+        )  # fmt: skip
 
-    def ik(i: int) -> None:
-        solver.solve(jacs[i], tasks[i])
-
-    def split(i: int) -> None:
-        m_cap = capability(0.1, 0.06, 0.12)
-        split_velocity(targets[i] - poses[i][:3, 3], m_cap)
+    def numpy_reference(i: int) -> None:
+        # The same arithmetic through the numpy functions (the step before #17).
+        T = poses[i]
+        velocity = 5.0 * (targets[i] - T[:3, 3])
+        omega = 2.0 * rotation_error(held[i], T[:3, :3])
+        sigma_min = smallest_singular_value(jacs[i][:3])
+        v_arm, v_base = split_velocity(velocity, capability(sigma_min, 0.06, 0.12))
+        qd = solver.solve(jacs[i], np.concatenate([v_arm, omega])).qd
         limit_joint_velocities(
-            np.zeros(5),
-            np.zeros(5),
-            lower=lower,
-            upper=upper,
-            velocity_limit=vmax,
-            dt_s=DT_S,
-        )
+            qd, readings[i][3:8], lower=lower, upper=upper, velocity_limit=vmax,
+            dt_s=DT_S, margin=0.005,
+        )  # fmt: skip
+        rotation_z(0.0).T @ v_base
 
     def full(i: int) -> None:
-        values = readings[i]
-        q = kin.configuration_vector(values)
+        q = kin.configuration_vector(readings[i])
         T, jac = kin.pose_and_jacobian(GRASP_SITE, q, ARM_JOINTS)
-        sigma_min = smallest_singular_value(jac[:3])
-        v_arm, _ = split_velocity(
-            5.0 * (targets[i] - T[:3, 3]), capability(sigma_min, 0.06, 0.12)
-        )
-        task = np.concatenate(
-            [v_arm, 2.0 * rotation_error(poses[i][:3, :3], T[:3, :3])]
-        )
-        qd = solver.solve(jac, task).qd
-        limit_joint_velocities(
-            qd, values[3:8], lower=lower, upper=upper, velocity_limit=vmax, dt_s=DT_S
-        )
+        follow_arithmetic(
+            jac, T[:3, 3], targets[i], zero, frame, held[i], T[:3, :3], 0.0,
+            True, readings[i][3:8], lower, upper, vmax, gains,
+            *solver.kernel_arguments,
+        )  # fmt: skip
 
     n = len(configs)
+    compiled(0)  # compile (or load numba's cache) before timing
     return {
-        "kinematics": _best_per_call(kinematics, n),
-        "sigma_min": _best_per_call(sigma, n),
-        "ik (wdls)": _best_per_call(ik, n),
-        "split + limits": _best_per_call(split, n),
+        "kinematics (Pinocchio)": _best_per_call(kinematics, n),
+        "arithmetic, compiled": _best_per_call(compiled, n),
+        "arithmetic, numpy (reference)": _best_per_call(numpy_reference, n),
         "tick total": _best_per_call(full, n),
     }
 

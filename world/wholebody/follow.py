@@ -24,17 +24,10 @@ from __future__ import annotations
 import numpy as np
 
 from world.robot.names import ARM_JOINTS, GRASP_SITE
-from world.rotations import rotation_error, rotation_z
 from world.wholebody._vector import norm
 from world.wholebody.context import ARM_IN_VECTOR, BASE_YAW_IN_VECTOR, ExecutorContext
 from world.wholebody.executor import Finish, GoalExecutor
 from world.wholebody.goals import FollowMotionGoal, MotionFeedback, MotionOutcome
-from world.wholebody.ik import (
-    capability,
-    limit_joint_velocities,
-    smallest_singular_value,
-    split_velocity,
-)
 from world.wholebody.stall import StallDetector
 
 __all__ = ("FollowMotionExecutor",)
@@ -69,6 +62,24 @@ class FollowMotionExecutor(GoalExecutor[FollowMotionGoal]):
         self._stall = StallDetector(
             context.params.stall_window_s, context.params.stall_progress_m
         )
+        p = context.params
+        self._gains = np.array(
+            [
+                p.position_gain,
+                p.max_hand_speed_mps,
+                p.orientation_gain,
+                p.max_rotation_speed_radps,
+                p.sigma_low,
+                p.sigma_high,
+                p.period_s,
+                p.joint_limit_margin,
+            ]
+        )
+        # Imported here, not at the top: numba takes a while to import, and only
+        # a process that follows motions needs it.
+        from world.wholebody._follow_kernel import follow_arithmetic
+
+        self._kernel = follow_arithmetic
 
     def start(self, time_s: float) -> Finish | None:
         """Check the goal is reachable, then start the motion in the base frame.
@@ -124,7 +135,7 @@ class FollowMotionExecutor(GoalExecutor[FollowMotionGoal]):
             ``tracking_error``, ``succeeded``, ``timeout``, ``joint_limit`` or
             ``unreachable`` (stalled) when the goal is over, else ``None``.
         """
-        goal, context, p = self._goal, self._context, self._params
+        goal, context = self._goal, self._context
         values = context.joint_vector()
         T_wg, jac = context.grasp_point_at(values)
         executed = T_wg[:3, 3]
@@ -132,42 +143,31 @@ class FollowMotionExecutor(GoalExecutor[FollowMotionGoal]):
         t_wf = self._T_world_frame[:3, 3]
         executed_frame = R_wf.T @ (executed - t_wf)
         planned_frame, velocity_frame = goal.motion.step(self._period, executed_frame)
-        planned = R_wf @ planned_frame + t_wf
-        velocity = R_wf @ velocity_frame + p.position_gain * (planned - executed)
-        speed = norm(velocity)
-        if speed > p.max_hand_speed_mps:
-            velocity *= p.max_hand_speed_mps / speed
-        omega = p.orientation_gain * rotation_error(self._R_desired, T_wg[:3, :3])
-        omega_norm = norm(omega)
-        if omega_norm > p.max_rotation_speed_radps:
-            omega *= p.max_rotation_speed_radps / omega_norm
-        sigma_min = smallest_singular_value(jac[:3])
-        m_cap = (
-            capability(sigma_min, p.sigma_low, p.sigma_high) if goal.use_base else 1.0
-        )
-        v_arm, v_base = split_velocity(velocity, m_cap)
-        solution = context.solver.solve(jac, np.concatenate([v_arm, omega]))
         q_arm = values[ARM_IN_VECTOR]
-        qd = limit_joint_velocities(
-            solution.qd,
+        # Steps 2-4 compiled (world.wholebody._follow_kernel); the heading is the
+        # odometry read at the top of this period (nothing has stepped since).
+        qd, wanted, planned, v_base, sigma_min, m_cap = self._kernel(
+            jac,
+            executed,
+            planned_frame,
+            velocity_frame,
+            self._T_world_frame,
+            self._R_desired,
+            T_wg[:3, :3],
+            float(values[BASE_YAW_IN_VECTOR]),
+            goal.use_base,
             q_arm,
-            lower=context.lower,
-            upper=context.upper,
-            velocity_limit=context.velocity_limit,
-            dt_s=self._period,
-            margin=p.joint_limit_margin,
+            context.lower,
+            context.upper,
+            context.velocity_limit,
+            self._gains,
+            *context.solver.kernel_arguments,
         )
         self._hsr.command_joint_velocities(
             dict(zip(ARM_JOINTS, qd.tolist(), strict=True))
         )
-        # The base never rotates; its share is a world-frame velocity in x-y. The
-        # heading is the odometry read at the top of this period (nothing has
-        # stepped since).
-        yaw = float(values[BASE_YAW_IN_VECTOR])
-        v_base_frame = rotation_z(yaw).T @ v_base
-        self._hsr.command_base_velocity(
-            float(v_base_frame[0]), float(v_base_frame[1]), 0.0
-        )
+        # The base never rotates; its share is a velocity in x-y.
+        self._hsr.command_base_velocity(float(v_base[0]), float(v_base[1]), 0.0)
         self._feedback(
             planned, executed, m_cap=m_cap, sigma_min=sigma_min, phase=goal.motion.phase
         )
@@ -198,7 +198,7 @@ class FollowMotionExecutor(GoalExecutor[FollowMotionGoal]):
             return None
         at_limit = [
             j
-            for j, value, want in zip(ARM_JOINTS, q_arm, solution.qd, strict=True)
+            for j, value, want in zip(ARM_JOINTS, q_arm, wanted, strict=True)
             if (value <= context.joint_limits[j][0] + _AT_LIMIT and want < 0.0)
             or (value >= context.joint_limits[j][1] - _AT_LIMIT and want > 0.0)
         ]

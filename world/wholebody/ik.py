@@ -125,6 +125,17 @@ class WDLSSolver:
         self._lambda_max2 = params.lambda_max**2
         self._epsilon = params.epsilon
 
+    @property
+    def kernel_arguments(
+        self,
+    ) -> tuple[FloatArray, FloatArray, FloatArray, float, float]:
+        """The solver as the compiled follow step takes it.
+
+        Returns:
+            ``(scale, sqrt(w_x), 1 / sqrt(w_q), lambda_max**2, epsilon)``.
+        """
+        return (self._scale, self._sx, self._sq_inv, self._lambda_max2, self._epsilon)
+
     def solve(self, jacobian: FloatArray, task_velocity: FloatArray) -> WDLSSolution:
         """Solve one step.
 

@@ -1,0 +1,172 @@
+r"""The follow step's arithmetic, compiled with numba (private to ``world.wholebody``).
+
+One call per control period does what :mod:`world.wholebody.follow` describes in
+steps 2-4, with the same formulas as the reference functions in
+:mod:`world.wholebody.ik` and :mod:`world.rotations` (the tests compare them):
+
+* the plan in the world frame and the desired velocity
+  :math:`v = \dot y_{plan} + K_p (y_{plan} - y)`, capped in speed; the orientation
+  command :math:`\omega = K_o \log(R_d R^T)^\vee`, capped;
+* :math:`\sigma_{\min}` of the arm's position Jacobian and :math:`m_{cap}`, eq. (3);
+  the split, eqs. (4)-(5);
+* the WDLS solve on the 6-D task (LAPACK's SVD, through numba) and the joint speed
+  and position limits;
+* the base's share in the base frame.
+
+Why compiled: the problem is a 6x5 Jacobian, and in numpy each of the step's
+two dozen small-array operations costs more in call overhead than its arithmetic
+(the profile in docs/speed.md: the tick's arithmetic took about half of a server
+update). Compiled, the arithmetic is a few microseconds. The numbers agree with
+the numpy reference to rounding, not bitwise (the small matrix products and the
+singular values are summed in another order); docs/speed.md says what that did
+to the campaigns.
+
+The first call in a process compiles the kernel, or loads it from numba's cache
+(``cache=True``: ``__pycache__`` beside this file).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+__all__ = ("follow_arithmetic",)
+
+
+@njit(cache=True)
+def _rotation_error(R_desired: np.ndarray, R_current: np.ndarray) -> np.ndarray:
+    """``world.rotations.rotation_error``."""
+    R = R_desired @ R_current.T
+    cos = 0.5 * (R[0, 0] + R[1, 1] + R[2, 2] - 1.0)
+    cos = max(-1.0, min(1.0, cos))
+    angle = math.acos(cos)
+    axis = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    sin = math.sin(angle)
+    if sin > 1e-6:
+        return axis * (0.5 * angle / sin)
+    if cos > 0.0:
+        return 0.5 * axis
+    M = R + np.eye(3)
+    best, norm_best = 0, -1.0
+    for k in range(3):
+        n = math.sqrt(M[0, k] ** 2 + M[1, k] ** 2 + M[2, k] ** 2)
+        if n > norm_best:
+            best, norm_best = k, n
+    column: np.ndarray = angle * M[:, best] / norm_best
+    return column
+
+
+@njit(cache=True)
+def follow_arithmetic(  # noqa: PLR0917 - numba takes positional arguments
+    jac: np.ndarray,
+    executed: np.ndarray,
+    planned_frame: np.ndarray,
+    velocity_frame: np.ndarray,
+    T_world_frame: np.ndarray,
+    R_desired: np.ndarray,
+    R_current: np.ndarray,
+    yaw: float,
+    use_base: bool,
+    q_arm: np.ndarray,
+    lower: np.ndarray,
+    upper: np.ndarray,
+    velocity_limit: np.ndarray,
+    gains: np.ndarray,
+    scale: np.ndarray,
+    sx: np.ndarray,
+    sq_inv: np.ndarray,
+    lambda_max2: float,
+    epsilon: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, float, float]:
+    """One period's commands from the kinematics and the motion's step.
+
+    Args:
+        jac: the grasp point's Jacobian over the arm (6, 5), world-aligned.
+        executed: the grasp point now (3,) [m].
+        planned_frame: the motion's planned position in its frame (3,) [m].
+        velocity_frame: the motion's planned velocity in its frame (3,) [m/s].
+        T_world_frame: the motion's frame (the base at the goal's start) (4, 4).
+        R_desired: the held orientation (3, 3).
+        R_current: the hand's orientation now (3, 3).
+        yaw: the base's heading now [rad].
+        use_base: let the base take its share.
+        q_arm: the arm joints now (5,).
+        lower: lower joint limits (5,).
+        upper: upper joint limits (5,).
+        velocity_limit: joint speed limits (5,).
+        gains: position gain, speed cap, orientation gain, rotation speed cap,
+            sigma_low, sigma_high, control period, joint-limit margin (8,).
+        scale: the WDLS's weight scaling ``sqrt(w_x) / sqrt(w_q)`` (6, 5).
+        sx: ``sqrt(w_x)`` (6,).
+        sq_inv: ``1 / sqrt(w_q)`` (5,).
+        lambda_max2: the largest damping, squared.
+        epsilon: the singular value where damping starts.
+
+    Returns:
+        ``(qd, wdls_qd, planned, v_base_frame, sigma_min, m_cap)``: the limited
+        joint velocities (5,), the WDLS solution before the limits (5,), the plan
+        in the world (3,), the base's velocity command in its own frame
+        (vx, vy) (2,), sigma_min of the position Jacobian and m_cap.
+    """
+    position_gain, max_speed, orientation_gain, max_rotation = (
+        gains[0],
+        gains[1],
+        gains[2],
+        gains[3],
+    )
+    sigma_low, sigma_high, dt, margin = gains[4], gains[5], gains[6], gains[7]
+    R_wf = np.ascontiguousarray(T_world_frame[:3, :3])
+    t_wf = T_world_frame[:3, 3]
+    planned = R_wf @ planned_frame + t_wf
+    velocity = R_wf @ velocity_frame + position_gain * (planned - executed)
+    speed = math.sqrt(velocity[0] ** 2 + velocity[1] ** 2 + velocity[2] ** 2)
+    if speed > max_speed:
+        velocity = velocity * (max_speed / speed)
+    omega = orientation_gain * _rotation_error(
+        np.ascontiguousarray(R_desired), np.ascontiguousarray(R_current)
+    )
+    omega_norm = math.sqrt(omega[0] ** 2 + omega[1] ** 2 + omega[2] ** 2)
+    if omega_norm > max_rotation:
+        omega = omega * (max_rotation / omega_norm)
+    # sigma_min of the position rows, eq. (3), and the split, eqs. (4)-(5).
+    position_rows = np.ascontiguousarray(jac[:3])
+    sigma_min = np.linalg.svd(position_rows, full_matrices=False)[1][-1]
+    m_cap = 1.0
+    if use_base:
+        m_cap = min(1.0, max(0.0, (sigma_min - sigma_low) / (sigma_high - sigma_low)))
+    v_base = np.zeros(3)
+    v_base[0] = (1.0 - m_cap) * velocity[0]
+    v_base[1] = (1.0 - m_cap) * velocity[1]
+    task = np.empty(6)
+    task[:3] = velocity - v_base
+    task[3:] = omega
+    # WDLS through the SVD of the weighted Jacobian (ik.WDLSSolver.solve).
+    u, s, vt = np.linalg.svd(jac * scale, full_matrices=False)
+    smallest = s[-1]
+    lam2 = 0.0
+    if smallest < epsilon:
+        lam2 = lambda_max2 * (1.0 - (smallest / epsilon) ** 2)
+    weights = np.zeros(s.shape[0])
+    for i in range(s.shape[0]):
+        if lam2 > 0.0:
+            weights[i] = s[i] / (s[i] * s[i] + lam2)
+        elif s[i] > 1e-12:
+            weights[i] = 1.0 / s[i]
+    wdls_qd = sq_inv * (vt.T @ (weights * (u.T @ (sx * task))))
+    # Joint speed and position limits (ik.limit_joint_velocities).
+    ratio = 0.0
+    for i in range(wdls_qd.shape[0]):
+        ratio = max(ratio, abs(wdls_qd[i]) / velocity_limit[i])
+    qd = wdls_qd / ratio if ratio > 1.0 else wdls_qd.copy()
+    for i in range(qd.shape[0]):
+        top = max((upper[i] - margin - q_arm[i]) / dt, 0.0)
+        bottom = min((lower[i] + margin - q_arm[i]) / dt, 0.0)
+        qd[i] = min(max(qd[i], bottom), top)
+    # The base never rotates: its share, a world velocity, in its own frame.
+    c, s_yaw = math.cos(yaw), math.sin(yaw)
+    v_base_frame = np.array(
+        [c * v_base[0] + s_yaw * v_base[1], -s_yaw * v_base[0] + c * v_base[1]]
+    )
+    return qd, wdls_qd, planned, v_base_frame, sigma_min, m_cap
