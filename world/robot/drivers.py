@@ -165,12 +165,16 @@ class JointDriver:
 
     def command_velocities(self, velocities: Mapping[str, float]) -> None:
         """Velocity commands [m/s or rad/s], clipped to each joint's limit."""
-        self._check(velocities)
+        if not velocities.keys() <= self._ctrl.keys():
+            self._check(velocities)  # raises, naming the valid joints
+        ctrl, position = self._sim.data.ctrl, self._position
         for name, v in velocities.items():
             vmax = self._vmax[name]
-            self._velocity[name] = _clip(float(v), -vmax, vmax)
-            self._position.pop(name, None)
-            self._sim.data.ctrl[self._ctrl[name]] = self._velocity[name]
+            value = _clip(float(v), -vmax, vmax)
+            self._velocity[name] = value
+            if position:
+                position.pop(name, None)
+            ctrl[self._ctrl[name]] = value
 
     def command_positions(self, positions: Mapping[str, float]) -> None:
         """Position targets [m or rad], within each joint's speed and acceleration.

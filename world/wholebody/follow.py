@@ -17,6 +17,10 @@ at the goal's start. Each control period :meth:`~FollowMotionExecutor.step`:
    position limits;
 5. judges: tracking error, success, timeout, and stalls at a joint limit or at the
    edge of the workspace (the server has already run the safety stop).
+
+Steps 2-4 after the motion's step are one compiled call
+(:mod:`world.wholebody._follow_kernel`); :mod:`world.wholebody.ik` holds the same
+arithmetic in numpy, the reference the kernel is tested against.
 """
 
 from __future__ import annotations
