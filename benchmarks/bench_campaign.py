@@ -11,7 +11,9 @@ By default it runs a subset that keeps the campaign's shape (every trial of the
 first ``LUCY_BENCH_CELLS`` cells, 6 unless set: ten seeds per cell, so each worker
 builds a rig per cell as in the full campaign) and projects the 300-trial time from
 the two-worker throughput; ``LUCY_BENCH_CAMPAIGN=full`` runs all 300 trials (about
-ten minutes for both runs).
+six minutes for both runs). As the machine's own peer it also times a CPU-bound
+pure-Python loop in one process and in two at once: the speed-up two cores give at
+all.
 
     python -m benchmarks campaign
     LUCY_BENCH_CAMPAIGN=full python -m benchmarks campaign
@@ -20,8 +22,11 @@ ten minutes for both runs).
 from __future__ import annotations
 
 import functools
+import multiprocessing
 import os
+import statistics
 import tempfile
+import time
 from pathlib import Path
 
 from common import REPO_ROOT
@@ -67,6 +72,31 @@ def _run(trials: tuple[TrialRequest, ...], workers: int) -> float:
         return summary.wall_time_s
 
 
+def _spin(_: int) -> float:
+    """A CPU-bound pure-Python loop [s of wall time]: the machine's own peer."""
+    start = time.perf_counter()
+    total = 0
+    for i in range(10_000_000):
+        total += i
+    return time.perf_counter() - start
+
+
+def _machine_scaling() -> float:
+    """Throughput of two loops at once over one alone, in the same two processes.
+
+    Alone and together alternate five times (the machine's speed drifts); the
+    medians are compared.
+    """
+    context = multiprocessing.get_context("spawn")
+    alone, together = [], []
+    with context.Pool(2) as pool:
+        pool.map(_spin, [0, 1])  # both processes started and warm
+        for _ in range(5):
+            alone.append(pool.apply(_spin, (0,)))
+            together.append(max(pool.map(_spin, [0, 1], chunksize=1)))
+    return 2.0 * statistics.median(alone) / statistics.median(together)
+
+
 def main() -> None:
     """Print one-worker and two-worker wall time and throughput."""
     trials, total = _trials()
@@ -82,6 +112,10 @@ def main() -> None:
         rates[workers] = len(trials) / wall
         projected = total / rates[workers]
         print(f"{workers:>8} {wall:>9.1f} {rates[workers]:>9.2f} {projected:>16.1f}")
+    print(
+        f"the machine itself (a pure-Python loop in one process, then in two at "
+        f"once): {_machine_scaling():.2f}x"
+    )
     print(
         f"two workers / one: {rates[2] / rates[1]:.2f}x (target >= 1.8x); "
         f"{total} trials on two workers: {total / rates[2]:.1f} s (target <= 90 s)"
