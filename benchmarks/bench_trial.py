@@ -180,7 +180,6 @@ def main() -> None:
 
 
 def _measure(clock: _Clock, steps: _Steps) -> None:
-
     from executive.trial.request import TrialRequest
     from executive.trial.rig import cached_rig
     from executive.trial.run import load_trial_tree, run_trial
@@ -203,18 +202,14 @@ def _measure(clock: _Clock, steps: _Steps) -> None:
         best_trial, best_physics, totals = float("inf"), float("inf"), {}
         for _ in range(REPEATS):
             clock.reset()
-            steps.calls = []
-            # The trial's own physics calls, after its reset (the replay resets).
+            steps.calls = []  # the trial's physics calls after its reset
             start = time.perf_counter()
-            steps.recording = False
             record = _run_recorded(request, tree, rig, steps)
             wall = time.perf_counter() - start
             end_state = rig.sim.data.qpos.copy()
             if wall < best_trial:
                 best_trial, totals = wall, dict(clock.totals)
-            calls = list(steps.calls)
-            steps.recording = False
-            physics = _replay(rig, seed, calls)
+            physics = _replay(rig, seed, list(steps.calls))
             same = bool(np.array_equal(end_state, rig.sim.data.qpos))
             best_physics = min(best_physics, physics)
         totals["tree & skills"] = best_trial - sum(totals.values())
