@@ -15,9 +15,11 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from world.errors import UnknownNameError
 from world.robot.kinematics import HSRKinematics
 from world.robot.names import ARM_JOINTS, BASE_JOINTS, GRASP_SITE
 from world.rotations import rotation_error
+from world.wholebody._vector import norm
 from world.wholebody.ik import DampingParams, WDLSSolver
 
 __all__ = ("ReachCheck", "ReachResult")
@@ -136,33 +138,45 @@ class ReachCheck:
         use_base: bool,
         tolerance_m: float,
     ) -> ReachResult:
-        state = dict(positions)
+        kin = self._kin
         joints: Sequence[str] = (
             (*BASE_JOINTS[:2], *ARM_JOINTS) if use_base else tuple(ARM_JOINTS)
         )
+        # The search's state as one array in the kinematics' joint order: the same
+        # values the joint dictionary held (absent joints are 0), without building
+        # a dictionary and a configuration by name at every iteration.
+        values = np.zeros(len(kin.joint_names))
+        at = {name: k for k, name in enumerate(kin.joint_names)}
+        for name, value in positions.items():
+            if name not in at:
+                raise UnknownNameError("joint", name, kin.joint_names)
+            values[at[name]] = value
+        moved = [
+            (at[name], self._limits.get(name)) for name in joints
+        ]  # index, limits or None
         solver = self._solver(joints)
+        goal = np.asarray(goal_world)
         error = np.inf
         for _ in range(self._iterations):
-            q = self._kin.configuration(state)
+            q = kin.configuration_vector(values)
             # One kinematics pass for the pose and the Jacobian (the same numbers
             # as frame_pose and frame_jacobian, which each ran it).
-            T, jac = self._kin.pose_and_jacobian(GRASP_SITE, q, joints)
-            delta = np.asarray(goal_world) - T[:3, 3]
-            error = float(np.linalg.norm(delta))
+            T, jac = kin.pose_and_jacobian(GRASP_SITE, q, joints)
+            delta = goal - T[:3, 3]
+            error = norm(delta)  # np.linalg.norm's value
             if error < 0.5 * tolerance_m:
                 break
             rot = np.zeros(3)
             if orientation_world is not None:
                 rot = rotation_error(orientation_world, T[:3, :3])
             step = solver.solve(jac, np.concatenate([delta, rot])).qd
-            for name, dq in zip(joints, step, strict=True):
-                value = state.get(name, 0.0) + _STEP * float(dq)
-                if name in self._limits:
-                    low, high = self._limits[name]
-                    value = min(high, max(low, value))
-                state[name] = value
+            for (k, limits), dq in zip(moved, step.tolist(), strict=True):
+                value = float(values[k]) + _STEP * dq
+                if limits is not None:
+                    value = min(limits[1], max(limits[0], value))
+                values[k] = value
         return ReachResult(
             reachable=error < tolerance_m,
             error_m=error,
-            positions={n: state[n] for n in joints},
+            positions={n: float(values[at[n]]) for n in joints},
         )
