@@ -59,6 +59,26 @@ def hermite_blends(
     return np.asarray(hp), dhp, ddhp, np.asarray(hv), dhv, ddhv
 
 
+def _scalar_blends(u: float, w: float) -> tuple[float, ...]:
+    """:func:`hermite_blends` at one ``u``, in plain floats.
+
+    The same IEEE operations in the same order as the array version (the tests
+    compare them bitwise); a stepped motion reads one ``u`` per control period, and
+    on 0-d arrays numpy's call overhead was most of a DMP step's cost.
+    """
+    v = min(max((u - (1.0 - w)) / w, 0.0), 1.0)
+    v2, v3 = v * v, v * v * v
+    hp = v3 * (10.0 + v * (-15.0 + 6.0 * v))
+    hv = w * v3 * (-4.0 + v * (7.0 - 3.0 * v))
+    if u >= 1.0:
+        return hp, 0.0, 0.0, hv, 0.0, 0.0
+    dhp = 30.0 * v2 * (1.0 - v) ** 2 / w
+    ddhp = 60.0 * v * (1.0 - v) * (1.0 - 2.0 * v) / (w * w)
+    dhv = v2 * (-12.0 + v * (28.0 - 15.0 * v))
+    ddhv = v * (-24.0 + v * (84.0 - 60.0 * v)) / w
+    return hp, dhp, ddhp, hv, dhv, ddhv
+
+
 class EndCorrection:
     """The correction that takes a motion to ``goal`` at rest at its nominal end.
 
@@ -101,8 +121,10 @@ class EndCorrection:
         Returns:
             The corrected arrays; from ``u = 1`` on, the goal at rest.
         """
-        hp, dhp, ddhp, hv, dhv, ddhv = hermite_blends(u)
         tau, r, nu = self.duration_s, self.shortfall, self.velocity_shortfall
+        if np.ndim(u) == 0 and np.ndim(u_rate) == 0 and np.ndim(y) == 1:
+            return self._apply_one(float(u), float(u_rate), y, yd, ydd)
+        hp, dhp, ddhp, hv, dhv, ddhv = hermite_blends(u)
         rate = np.asarray(u_rate, dtype=np.float64)
         col = (..., None)
         y_out = y + hp[col] * r + (hv * tau)[col] * nu
@@ -121,4 +143,25 @@ class EndCorrection:
             yd_out = np.where(mask, 0.0, yd_out)
             if ydd_out is not None:
                 ydd_out = np.where(mask, 0.0, ydd_out)
+        return y_out, yd_out, ydd_out
+
+    def _apply_one(
+        self,
+        u: float,
+        rate: float,
+        y: NDArray[np.float64],
+        yd: NDArray[np.float64],
+        ydd: NDArray[np.float64] | None,
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64] | None]:
+        """:meth:`apply` at one time: the blends in floats, the same operations."""
+        tau, r, nu = self.duration_s, self.shortfall, self.velocity_shortfall
+        if u >= 1.0:
+            zero = np.zeros(np.shape(y))
+            return self.goal.copy(), zero, None if ydd is None else zero.copy()
+        hp, dhp, ddhp, hv, dhv, ddhv = _scalar_blends(u, END_SHARE)
+        y_out = y + hp * r + (hv * tau) * nu
+        yd_out = yd + (dhp * rate) * r + (dhv * rate * tau) * nu
+        ydd_out = None
+        if ydd is not None:
+            ydd_out = ydd + (ddhp * rate * rate) * r + (ddhv * rate * rate * tau) * nu
         return y_out, yd_out, ydd_out

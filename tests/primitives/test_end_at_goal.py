@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from primitives import DMP, DMPStepper, coupled_rollout
-from primitives.end_blend import END_SHARE
+from primitives.end_blend import END_SHARE, EndCorrection
 from tests.primitives.conftest import smooth_demo
 
 #: How close the end must be to the goal [m]: the correction is exact up to rounding.
@@ -126,3 +126,22 @@ def test_off_gives_the_transformation_system(position: DMP) -> None:
         position, lambda y, yd, x: np.zeros(3), goal=goal, dt=0.01, end_at_goal=False
     )
     assert np.max(np.abs(coupled.y - raw.y)) < 1e-9
+
+
+def test_one_time_is_corrected_bitwise_as_the_array_path() -> None:
+    # A stepped motion corrects one u per period through plain floats; it must
+    # give exactly what the array path gives (the same trial, the same record).
+    rng = np.random.default_rng(5)
+    for _ in range(2000):
+        n = 3
+        fix = EndCorrection(
+            rng.normal(size=n), rng.normal(size=n), rng.normal(size=n), 4.0
+        )
+        u = float(rng.choice([rng.uniform(0.0, 1.3), 0.8, 1.0, 0.0]))
+        rate = float(rng.uniform(0.0, 0.5))
+        y, yd, ydd = rng.normal(size=(3, n))
+        one = fix.apply(np.asarray(u), rate, y, yd, ydd)
+        many = fix.apply(np.array([u]), np.asarray(rate), y[None], yd[None], ydd[None])
+        for a, b in zip(one, many, strict=True):
+            assert a is not None and b is not None
+            assert np.array_equal(a, b[0]), (u, a, b)
