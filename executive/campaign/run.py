@@ -295,7 +295,6 @@ def _run_cells(
         record(result)
         return True
 
-    suspects: list[TrialRequest] = []
     with cf.ProcessPoolExecutor(
         max_workers=workers,
         mp_context=context,
