@@ -210,6 +210,9 @@ def _server_update(primitive: bool) -> float:
         motion = DMPStepper(dmp.subset(("x", "y", "z")))
     server.send_goal(FollowMotionGoal(motion=motion, goal_world=goal, duration_s=4.0))
     steps = round(server.period_s / sim.timestep_s)
+    # The benchmark calls the update itself, once per control period, as the Sim
+    # would (left registered, the Sim would run a second update each period).
+    sim.remove_controller(server)
     times = []
     while server.state is GoalState.ACTIVE:
         sim.step(steps)
