@@ -60,18 +60,17 @@ def hermite_blends(
 
 
 def _scalar_blends(u: float, w: float) -> tuple[float, ...]:
-    """:func:`hermite_blends` at one ``u``, in plain floats.
+    """:func:`hermite_blends` at one ``u < 1``, in plain floats.
 
     The same IEEE operations in the same order as the array version (the tests
     compare them bitwise); a stepped motion reads one ``u`` per control period, and
-    on 0-d arrays numpy's call overhead was most of a DMP step's cost.
+    on 0-d arrays numpy's call overhead was most of a DMP step's cost. From ``u =
+    1`` on, :meth:`EndCorrection._apply_one` gives the goal at rest without them.
     """
     v = min(max((u - (1.0 - w)) / w, 0.0), 1.0)
     v2, v3 = v * v, v * v * v
     hp = v3 * (10.0 + v * (-15.0 + 6.0 * v))
     hv = w * v3 * (-4.0 + v * (7.0 - 3.0 * v))
-    if u >= 1.0:
-        return hp, 0.0, 0.0, hv, 0.0, 0.0
     dhp = 30.0 * v2 * (1.0 - v) ** 2 / w
     ddhp = 60.0 * v * (1.0 - v) * (1.0 - 2.0 * v) / (w * w)
     dhv = v2 * (-12.0 + v * (28.0 - 15.0 * v))
@@ -121,9 +120,9 @@ class EndCorrection:
         Returns:
             The corrected arrays; from ``u = 1`` on, the goal at rest.
         """
-        tau, r, nu = self.duration_s, self.shortfall, self.velocity_shortfall
         if np.ndim(u) == 0 and np.ndim(u_rate) == 0 and np.ndim(y) == 1:
             return self._apply_one(float(u), float(u_rate), y, yd, ydd)
+        tau, r, nu = self.duration_s, self.shortfall, self.velocity_shortfall
         hp, dhp, ddhp, hv, dhv, ddhv = hermite_blends(u)
         rate = np.asarray(u_rate, dtype=np.float64)
         col = (..., None)

@@ -93,10 +93,10 @@ def _library(path: str | None) -> PrimitiveLibrary:
     """
     file = Path(path) if path is not None else default_library_path()
     try:
-        versions = tuple(
-            (p.name, p.stat().st_mtime_ns, p.stat().st_size)
-            for p in sorted({file, *file.parent.glob("*.yaml")})
-        )
+        stats = [
+            (p.name, p.stat()) for p in sorted({file, *file.parent.glob("*.yaml")})
+        ]
+        versions = tuple((name, st.st_mtime_ns, st.st_size) for name, st in stats)
     except OSError:
         return PrimitiveLibrary.load(path)  # it reports the missing file
     return _cached_library(path, str(file.resolve()), versions)

@@ -86,6 +86,7 @@ class HSRKinematics:
         self._frame_ids = {f.name: i for i, f in enumerate(self.model.frames)}
         # The vector path (configuration_vector): where each independent joint,
         # the torso and the fingers sit in q.
+        self._vector_index = {name: k for k, name in enumerate(self.joint_names)}
         self._q_independent = np.array(
             [self._q_index[n] for n in self.joint_names], dtype=np.intp
         )
@@ -120,20 +121,27 @@ class HSRKinematics:
         Raises:
             UnknownNameError: a name that is not an independent joint.
         """
-        q = np.zeros(self.model.nq)
+        return self.configuration_vector(self.joint_vector(positions))
+
+    def joint_vector(self, positions: Mapping[str, float]) -> NDArray[np.float64]:
+        """Joint positions by name as one array in the order of :attr:`joint_names`.
+
+        Args:
+            positions: values of any of :attr:`joint_names`; missing joints are 0.
+
+        Returns:
+            ``(len(joint_names),)``, what :meth:`configuration_vector` takes.
+
+        Raises:
+            UnknownNameError: a name that is not an independent joint.
+        """
+        values = np.zeros(len(self.joint_names))
         for name, value in positions.items():
-            if name not in self.joint_names:
+            at = self._vector_index.get(name)
+            if at is None:
                 raise UnknownNameError("joint", name, self.joint_names)
-            q[self._q_index[name]] = value
-        q[self._q_index[TORSO_JOINT]] = (
-            TORSO_LIFT_RATIO * q[self._q_index[ARM_JOINTS[0]]]
-        )
-        hand = q[self._q_index[GRIPPER_JOINT]]
-        left_prox, left_dist, right_prox, right_dist = FINGER_JOINTS
-        for prox, dist in ((left_prox, left_dist), (right_prox, right_dist)):
-            q[self._q_index[prox]] = hand
-            q[self._q_index[dist]] = -hand + DISTAL_PAD_OFFSET_RAD
-        return q
+            values[at] = value
+        return values
 
     def configuration_vector(self, values: NDArray[np.float64]) -> NDArray[np.float64]:
         """Pinocchio configuration from the independent joints' positions in order.

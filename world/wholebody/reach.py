@@ -15,7 +15,6 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from world.errors import UnknownNameError
 from world.robot.kinematics import HSRKinematics
 from world.robot.names import ARM_JOINTS, BASE_JOINTS, GRASP_SITE
 from world.rotations import rotation_error
@@ -142,18 +141,14 @@ class ReachCheck:
         joints: Sequence[str] = (
             (*BASE_JOINTS[:2], *ARM_JOINTS) if use_base else tuple(ARM_JOINTS)
         )
-        # The search's state as one array in the kinematics' joint order: the same
-        # values the joint dictionary held (absent joints are 0), without building
-        # a dictionary and a configuration by name at every iteration.
-        values = np.zeros(len(kin.joint_names))
-        at = {name: k for k, name in enumerate(kin.joint_names)}
-        for name, value in positions.items():
-            if name not in at:
-                raise UnknownNameError("joint", name, kin.joint_names)
-            values[at[name]] = value
+        # The search's state as one array in the kinematics' joint order (absent
+        # joints are 0), without building a dictionary and a configuration by
+        # name at every iteration.
+        values = kin.joint_vector(positions)
+        at = [kin.joint_names.index(name) for name in joints]
         moved = [
-            (at[name], self._limits.get(name)) for name in joints
-        ]  # index, limits or None
+            (k, self._limits.get(name)) for k, name in zip(at, joints, strict=True)
+        ]
         solver = self._solver(joints)
         goal = np.asarray(goal_world)
         error = np.inf
@@ -178,5 +173,5 @@ class ReachCheck:
         return ReachResult(
             reachable=error < tolerance_m,
             error_m=error,
-            positions={n: float(values[at[n]]) for n in joints},
+            positions={n: float(values[k]) for n, k in zip(joints, at, strict=True)},
         )
