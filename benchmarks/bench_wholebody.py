@@ -37,16 +37,14 @@ from primitives.primitive_file import load_primitive
 from world import HSR, Sim
 from world.robot.kinematics import HSRKinematics
 from world.robot.names import ARM_JOINTS, GRASP_SITE, HSRB_MJCF
-from world.rotations import rotation_error, rotation_z
-from world.wholebody._follow_kernel import follow_arithmetic
+from world.wholebody._follow_kernel import (
+    follow_arithmetic,
+    follow_arithmetic_reference,
+)
 from world.wholebody.goals import ArmConfigurationGoal, FollowMotionGoal, GoalState
 from world.wholebody.ik import (
     DampingParams,
     WDLSSolver,
-    capability,
-    limit_joint_velocities,
-    smallest_singular_value,
-    split_velocity,
 )
 from world.wholebody.linear_motion import LinearMotion
 from world.wholebody.motion import MotionSource
@@ -120,16 +118,10 @@ def _lucy(configs: list[dict[str, float]]) -> dict[str, float]:
     def numpy_reference(i: int) -> None:
         # The same arithmetic through the numpy functions (the step before #17).
         T = poses[i]
-        velocity = 5.0 * (targets[i] - T[:3, 3])
-        omega = 2.0 * rotation_error(held[i], T[:3, :3])
-        sigma_min = smallest_singular_value(jacs[i][:3])
-        v_arm, v_base = split_velocity(velocity, capability(sigma_min, 0.06, 0.12))
-        qd = solver.solve(jacs[i], np.concatenate([v_arm, omega])).qd
-        limit_joint_velocities(
-            qd, readings[i][3:8], lower=lower, upper=upper, velocity_limit=vmax,
-            dt_s=DT_S, margin=0.005,
+        follow_arithmetic_reference(
+            jacs[i], T[:3, 3], targets[i], zero, frame, held[i], T[:3, :3], 0.0,
+            True, readings[i][3:8], lower, upper, vmax, gains, solver,
         )  # fmt: skip
-        rotation_z(0.0).T @ v_base
 
     def full(i: int) -> None:
         q = kin.configuration_vector(readings[i])

@@ -6,15 +6,14 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from world.rotations import rotation_error, rotation_z
-from world.wholebody._follow_kernel import follow_arithmetic
+from world.rotations import rotation_z
+from world.wholebody._follow_kernel import (
+    follow_arithmetic,
+    follow_arithmetic_reference,
+)
 from world.wholebody.ik import (
     DampingParams,
     WDLSSolver,
-    capability,
-    limit_joint_velocities,
-    smallest_singular_value,
-    split_velocity,
 )
 
 LOWER = np.array([0.0, -2.62, -1.92, -1.92, -1.92])
@@ -25,36 +24,6 @@ VMAX = np.array([0.15, 1.0, 1.0, 1.0, 1.0])
 GAINS = np.array([5.0, 0.15, 2.0, 0.8, 0.06, 0.12, 0.01, 0.005])
 #: Agreement: the same formulas, summed in another order.
 RTOL, ATOL = 1e-9, 1e-12
-
-
-def _reference(case: dict, solver: WDLSSolver) -> tuple:
-    """The numpy path of world.wholebody.follow before it was compiled."""
-    kp, vcap, ko, wcap, s_low, s_high, dt, margin = GAINS
-    T = case["T_world_frame"]
-    R_wf, t_wf = T[:3, :3], T[:3, 3]
-    planned = R_wf @ case["planned_frame"] + t_wf
-    velocity = R_wf @ case["velocity_frame"] + kp * (planned - case["executed"])
-    speed = np.linalg.norm(velocity)
-    if speed > vcap:
-        velocity = velocity * (vcap / speed)
-    omega = ko * rotation_error(case["R_desired"], case["R_current"])
-    if np.linalg.norm(omega) > wcap:
-        omega = omega * (wcap / np.linalg.norm(omega))
-    sigma = smallest_singular_value(case["jac"][:3])
-    m_cap = capability(sigma, s_low, s_high) if case["use_base"] else 1.0
-    v_arm, v_base = split_velocity(velocity, m_cap)
-    solution = solver.solve(case["jac"], np.concatenate([v_arm, omega]))
-    qd = limit_joint_velocities(
-        solution.qd,
-        case["q_arm"],
-        lower=LOWER,
-        upper=UPPER,
-        velocity_limit=VMAX,
-        dt_s=dt,
-        margin=margin,
-    )
-    v_frame = (rotation_z(case["yaw"]).T @ v_base)[:2]
-    return qd, solution.qd, planned, v_frame, sigma, m_cap
 
 
 def _case(rng: np.random.Generator, kind: str) -> dict:
@@ -116,7 +85,23 @@ def test_the_compiled_step_computes_what_the_numpy_step_computed(kind: str) -> N
             GAINS,
             *solver.kernel_arguments,
         )
-        want = _reference(case, solver)
+        want = follow_arithmetic_reference(
+            case["jac"],
+            case["executed"],
+            case["planned_frame"],
+            case["velocity_frame"],
+            case["T_world_frame"],
+            case["R_desired"],
+            case["R_current"],
+            case["yaw"],
+            case["use_base"],
+            case["q_arm"],
+            LOWER,
+            UPPER,
+            VMAX,
+            GAINS,
+            solver,
+        )
         for g, w in zip(got, want, strict=True):
             np.testing.assert_allclose(g, w, rtol=RTOL, atol=ATOL)
         damped += solver.solve(case["jac"], np.ones(6)).damping > 0.0

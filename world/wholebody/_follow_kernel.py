@@ -32,7 +32,16 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ("follow_arithmetic",)
+from world.rotations import rotation_error, rotation_z
+from world.wholebody.ik import (
+    WDLSSolver,
+    capability,
+    limit_joint_velocities,
+    smallest_singular_value,
+    split_velocity,
+)
+
+__all__ = ("follow_arithmetic", "follow_arithmetic_reference")
 
 
 @njit(cache=True)
@@ -170,3 +179,54 @@ def follow_arithmetic(  # noqa: PLR0917 - numba takes positional arguments
         [c * v_base[0] + s_yaw * v_base[1], -s_yaw * v_base[0] + c * v_base[1]]
     )
     return qd, wdls_qd, planned, v_base_frame, sigma_min, m_cap
+
+
+def follow_arithmetic_reference(  # noqa: PLR0917 - the kernel's arguments
+    jac: np.ndarray,
+    executed: np.ndarray,
+    planned_frame: np.ndarray,
+    velocity_frame: np.ndarray,
+    T_world_frame: np.ndarray,
+    R_desired: np.ndarray,
+    R_current: np.ndarray,
+    yaw: float,
+    use_base: bool,
+    q_arm: np.ndarray,
+    lower: np.ndarray,
+    upper: np.ndarray,
+    velocity_limit: np.ndarray,
+    gains: np.ndarray,
+    solver: WDLSSolver,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, float, float]:
+    """:func:`follow_arithmetic` through the numpy functions, not compiled.
+
+    The follow step as it was before it was compiled: what the tests compare the
+    kernel with and the benchmark times beside it. The arguments are the kernel's,
+    with the solver itself in place of its ``kernel_arguments``.
+    """
+    kp, max_speed, ko, max_rotation, sigma_low, sigma_high, dt, margin = gains
+    R_wf, t_wf = T_world_frame[:3, :3], T_world_frame[:3, 3]
+    planned = R_wf @ planned_frame + t_wf
+    velocity = R_wf @ velocity_frame + kp * (planned - executed)
+    speed = float(np.linalg.norm(velocity))
+    if speed > max_speed:
+        velocity = velocity * (max_speed / speed)
+    omega = ko * rotation_error(R_desired, R_current)
+    omega_norm = float(np.linalg.norm(omega))
+    if omega_norm > max_rotation:
+        omega = omega * (max_rotation / omega_norm)
+    sigma_min = smallest_singular_value(jac[:3])
+    m_cap = capability(sigma_min, sigma_low, sigma_high) if use_base else 1.0
+    v_arm, v_base = split_velocity(velocity, m_cap)
+    solution = solver.solve(jac, np.concatenate([v_arm, omega]))
+    qd = limit_joint_velocities(
+        solution.qd,
+        q_arm,
+        lower=lower,
+        upper=upper,
+        velocity_limit=velocity_limit,
+        dt_s=float(dt),
+        margin=float(margin),
+    )
+    v_base_frame = (rotation_z(yaw).T @ v_base)[:2]
+    return qd, solution.qd, planned, v_base_frame, sigma_min, m_cap
