@@ -153,6 +153,11 @@ class ApproachSpec:
         wrist_yaw: the wrist-yaw rule.
         min_height_above_table_m: the grasp point stays at least this far above the
             detected table top [m].
+        max_depth_m: the grasp point lies at most this far behind the fitted box's
+            near face, along the approach axis [m]; unset: no limit. The palm is
+            6.5 cm behind the grasp point (the finger pads' middle), so the box
+            centre of an object deeper than ~13 cm along the approach would put
+            the palm into it.
         pregrasp_back_m: the computed pregrasp puts the hand this far behind the
             approach point, horizontally towards the robot [m] ...
         pregrasp_up_m: ... and this far above it [m].
@@ -173,6 +178,7 @@ class ApproachSpec:
     depth_m: Metres = 0.02
     wrist_yaw: WristYawRule = WristYawRule.FIXED
     min_height_above_table_m: Metres = 0.0
+    max_depth_m: Annotated[float, Field(gt=0.0, le=0.2)] | None = None
     pregrasp_back_m: Metres = 0.14
     pregrasp_up_m: Metres = 0.07
     pregrasp: Mapping[Surface, str] = field(default_factory=dict)
@@ -378,6 +384,7 @@ def grasp_point(
     spec: ApproachSpec,
     detection: Detection,
     base_position_world: NDArray[np.float64],
+    approach_axis_world: NDArray[np.float64],
 ) -> NDArray[np.float64]:
     """The grasp point for this approach, (3,) in the world [m].
 
@@ -386,6 +393,8 @@ def grasp_point(
         detection: what perception saw.
         base_position_world: the base's position, (2,) or (3,) [m]: a rim grasp
             takes the rim on the robot's side.
+        approach_axis_world: the direction the hand moves in along the approach,
+            (3,): ``max_depth_m`` is measured along its horizontal part.
     """
     box = detection.box
     top = detection.table_height_m + float(box.size_m[2])
@@ -406,4 +415,37 @@ def grasp_point(
         xy = np.asarray(box.center_world[:2]) + radius * unit
         point = np.array([xy[0], xy[1], top - spec.depth_m])
     point[2] = max(point[2], detection.table_height_m + spec.min_height_above_table_m)
+    if spec.max_depth_m is not None:
+        point = _within_depth(point, detection, approach_axis_world, spec.max_depth_m)
     return point
+
+
+def _within_depth(
+    point: NDArray[np.float64],
+    detection: Detection,
+    axis_world: NDArray[np.float64],
+    max_depth_m: float,
+) -> NDArray[np.float64]:
+    """``point`` moved back along the axis to within ``max_depth_m`` of the box.
+
+    The depth is measured horizontally, from the fitted box's near face.
+    """
+    axis = np.array([axis_world[0], axis_world[1]], dtype=np.float64)
+    norm = float(np.linalg.norm(axis))
+    if norm < 1e-9:
+        return point  # a straight-down approach has no depth into the box
+    unit = axis / norm
+    box = detection.box
+    yaw = float(box.yaw_rad)
+    # The box's half extent along the axis: its two horizontal sides projected.
+    half = 0.5 * (
+        float(box.size_m[0]) * abs(unit[0] * math.cos(yaw) + unit[1] * math.sin(yaw))
+        + float(box.size_m[1]) * abs(-unit[0] * math.sin(yaw) + unit[1] * math.cos(yaw))
+    )
+    centre = np.asarray(box.center_world[:2], dtype=np.float64)
+    depth = float((point[:2] - centre) @ unit) + half
+    if depth <= max_depth_m:
+        return point
+    moved = point.copy()
+    moved[:2] -= (depth - max_depth_m) * unit
+    return moved

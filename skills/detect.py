@@ -3,7 +3,12 @@
 The head looks down at each tilt in turn; once it has settled, one RGB-D frame is
 captured and perception looks for the object. The first detection becomes the
 :class:`skills.target.Target` on the blackboard; if no tilt shows the object the
-skill fails with ``not_detected``.
+skill fails with ``not_detected``. With ``recentre``, a detection cut off by the
+image's border (part of the object outside the view: its box is short on that
+side) is not taken at once: the head turns to centre the object's visible points
+and looks again, and the new view is taken (the cut one only if the object is not
+found there); then the head goes back to the sweep's tilt, where the arm's moves
+expect it.
 """
 
 from __future__ import annotations
@@ -21,9 +26,10 @@ from skills.failure import FailureReason
 from skills.keys import TARGET_POSE
 from skills.skill import Skill
 from skills.target import Target
-from world.perception import CentroidCorrection, Detection
+from world.perception import CentroidCorrection, Detection, head_angles_to_look_at
 from world.perception.edge import near_edge_distance_m
-from world.robot.names import HEAD_JOINTS
+from world.robot.names import BASE_JOINTS, HEAD_JOINTS
+from world.robot.readings import RGBDFrame
 
 __all__ = ("Detect", "DetectParams")
 
@@ -49,6 +55,9 @@ class DetectParams:
             below the earlier one is not taken: it left the table (fell to the
             floor or onto the robot) and an arm move planned for it would swing
             into the table [m]; ``None``: any surface.
+        recentre: look again with the object centred when a detection touches
+            the image's border (off by default: the paper's pipeline and the
+            baseline campaigns detect once; the planning trees turn it on).
     """
 
     __pydantic_config__ = SPEC_CONFIG
@@ -59,6 +68,7 @@ class DetectParams:
     settle_min_s: float = 0.3
     settle_max_s: float = 1.5
     same_surface_m: float | None = None
+    recentre: bool = False
 
     def __post_init__(self) -> None:
         """Validate ranges."""
@@ -91,11 +101,13 @@ class Detect(Skill[DetectParams]):
         self._tilt = 0
         self._since_s = 0.0
         self._last_message = ""
+        self._cut: tuple[Detection, RGBDFrame] | None = None
 
     def initialise(self) -> None:
         """Point the head at the first tilt."""
         self._tilt = 0
         self._last_message = ""
+        self._cut = None
         self._look()
 
     def _look(self) -> None:
@@ -117,7 +129,9 @@ class Detect(Skill[DetectParams]):
         """Wait for the head, then capture and detect; try the next tilt if needed."""
         if not self._settled():
             self.feedback_message = (
-                f"looking (tilt {self.params.tilts_rad[self._tilt]})"
+                "looking again, the object centred"
+                if self._cut is not None
+                else f"looking (tilt {self.params.tilts_rad[self._tilt]})"
             )
             return Status.RUNNING
         hsr = self._robot.hsr
@@ -127,29 +141,14 @@ class Detect(Skill[DetectParams]):
         )
         refused = self._elsewhere(result) if isinstance(result, Detection) else None
         if isinstance(result, Detection) and refused is None:
-            pose = hsr.base_pose()
-            edge = near_edge_distance_m(frame, result.plane, pose.T_world_base)
-            edge_world = None
-            if edge is not None:
-                edge_world = (
-                    pose.T_world_base @ [edge, 0.0, result.table_height_m, 1.0]
-                )[:3]
-            self.write(
-                "target",
-                Target(
-                    position_world=result.position_world,
-                    table_height_m=result.table_height_m,
-                    size_m=result.box.size_m,
-                    near_edge_world=edge_world,
-                    detection=result,
-                    frame=frame,
-                ),
-            )
-            self.feedback_message = (
-                f"found {result.label or 'an object'} at "
-                f"{[round(float(v), 3) for v in result.position_world]}"
-            )
-            return Status.SUCCESS
+            if result.cut_off and self.params.recentre and self._cut is None:
+                self._cut = (result, frame)
+                self._centre_on(result)
+                return Status.RUNNING
+            return self._found(result, frame)
+        if self._cut is not None:
+            # Looking at it again lost it: the cut-off view is all there is.
+            return self._found(*self._cut)
         if isinstance(result, Detection):
             self._last_message = refused or ""
         else:
@@ -164,6 +163,54 @@ class Detect(Skill[DetectParams]):
             )
         self._look()
         return Status.RUNNING
+
+    def _found(self, result: Detection, frame: RGBDFrame) -> Status:
+        """Write the target of ``result`` seen in ``frame``."""
+        pose = self._robot.hsr.base_pose()
+        edge = near_edge_distance_m(frame, result.plane, pose.T_world_base)
+        edge_world = None
+        if edge is not None:
+            edge_world = (pose.T_world_base @ [edge, 0.0, result.table_height_m, 1.0])[
+                :3
+            ]
+        self.write(
+            "target",
+            Target(
+                position_world=result.position_world,
+                table_height_m=result.table_height_m,
+                size_m=result.box.size_m,
+                near_edge_world=edge_world,
+                detection=result,
+                frame=frame,
+            ),
+        )
+        if self._cut is not None:
+            # Back to where the sweep looked: the arm's moves are planned for the
+            # head there (turned down and aside it is in the way of the hand).
+            self._look()
+        cut = f" (cut off at the {', '.join(result.cut_off)})" if result.cut_off else ""
+        self.feedback_message = (
+            f"found {result.label or 'an object'} at "
+            f"{[round(float(v), 3) for v in result.position_world]}{cut}"
+        )
+        return Status.SUCCESS
+
+    def _centre_on(self, seen: Detection) -> None:
+        """Turn the head so the centre of what was seen is on the optical axis."""
+        hsr = self._robot.hsr
+        pose = hsr.base_pose()
+        positions = dict(hsr.joint_state().positions)
+        positions.update(
+            dict(zip(BASE_JOINTS, (pose.x_m, pose.y_m, pose.yaw_rad), strict=True))
+        )
+        angles = head_angles_to_look_at(
+            self._robot.kinematics, positions, seen.box.center_world
+        )
+        hsr.command_head(angles.pan_rad, angles.tilt_rad)
+        self._since_s = self.context.clock.now()
+        self.feedback_message = (
+            f"cut off at the {', '.join(seen.cut_off)}: looking again, centred"
+        )
 
     def _elsewhere(self, found: Detection) -> str | None:
         """Why ``found`` is not taken (on another surface than before), or ``None``."""

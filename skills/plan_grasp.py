@@ -28,6 +28,7 @@ senses and its own model: the detection, the base pose, the joint states.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -141,6 +142,15 @@ class PlanGraspParams:
         raise_grasp_m: raise the grasp point by this much, keeping it at least
             2 cm below the object's top: more room under the hand and the forearm
             (a recovery after a collision) [m].
+        raise_steps_m: when the sweep predicts a robot geom other than the
+            fingers meeting the table (the forearm under a far reach), plan the
+            approach again with the grasp point raised by each of these in turn,
+            keeping it at least 2 cm below the object's top; the first feasible
+            one is kept [m].
+        back_steps_m: when the path leaves the arm's reach (on the way in the
+            hand comes too near the body for the arm: its flex joint at the
+            upright limit), plan again with the base placed this much further
+            back, each in turn [m].
         prefer_untried: rank feasible approaches not yet chosen in this run
             (the previous plan on the blackboard lists them) before those
             already tried: a recovery grasps "with the next approach", and falls
@@ -165,6 +175,8 @@ class PlanGraspParams:
     enforce: bool = True
     felt_obstacle_m: float = 0.0
     raise_grasp_m: float = 0.0
+    raise_steps_m: tuple[float, ...] = (0.01, 0.02, 0.03)
+    back_steps_m: tuple[float, ...] = (0.05, 0.10)
     prefer_untried: bool = False
 
     def __post_init__(self) -> None:
@@ -173,6 +185,14 @@ class PlanGraspParams:
             raise ValueError("approaches: name at least one")
         if not 0.0 <= self.raise_grasp_m <= 0.2:
             raise ValueError("raise_grasp_m must be in [0, 0.2]")
+        if any(not 0.0 < r <= 0.2 for r in self.raise_steps_m) or list(
+            self.raise_steps_m
+        ) != sorted(set(self.raise_steps_m)):
+            raise ValueError("raise_steps_m must rise, each in (0, 0.2]")
+        if any(not 0.0 < b <= 0.5 for b in self.back_steps_m) or list(
+            self.back_steps_m
+        ) != sorted(set(self.back_steps_m)):
+            raise ValueError("back_steps_m must rise, each in (0, 0.5]")
         if min(self.samples, self.insert_samples) < 2:
             raise ValueError("samples and insert_samples must be at least 2")
 
@@ -365,7 +385,7 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         kept, reasons = applicable(self._approaches, detection, surface, pose.yaw_rad)
         results: list[tuple[ApproachPrediction, GraspPlan | None]] = []
         for spec in kept:
-            results.append(self._plan_one(spec, target, surface))
+            results.append(self._plan_searched(spec, target, surface))
         order = {spec.name: k for k, spec in enumerate(self._approaches)}
         tried = self.read("plan", GraspPlan).tried if self.has("plan") else ()
         avoid = set(tried) if self.params.prefer_untried else set()
@@ -411,23 +431,89 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
             )
         return best, ranked
 
-    def _plan_one(
+    def _plan_searched(
         self, spec: ApproachSpec, target: Target, surface: str
+    ) -> tuple[ApproachPrediction, GraspPlan | None]:
+        """Plan ``spec``; again with a small change where that answers the failure.
+
+        The arm meeting the table (not the fingers): the grasp raised by each of
+        ``raise_steps_m`` in turn. The path leaving the arm's reach (the hand too
+        near the body on the way in): the base placed back by each of
+        ``back_steps_m``. The first feasible plan is kept, its prediction saying
+        what changed; the first plan when none is.
+        """
+        base = self.params.raise_grasp_m
+        first = self._plan_one(spec, target, surface, base, 0.0)
+        prediction = first[0]
+        if prediction.feasible:
+            return first
+        variants: list[tuple[str, float, float]] = []
+        if (
+            prediction.failure is FailureReason.PREDICTED_COLLISION
+            and prediction.closest.endswith("/table")
+            and not prediction.closest.startswith("fingers/")
+        ):
+            height = self._grasp_point(spec, target, base)[2]
+            for step in self.params.raise_steps_m:
+                higher = self._grasp_point(spec, target, base + step)[2]
+                if higher <= height + 1e-6:
+                    break  # the object has no room higher up
+                height = higher
+                variants.append((f"the grasp raised {step * 100:.0f} cm", step, 0.0))
+        elif (
+            prediction.failure is FailureReason.UNREACHABLE
+            and prediction.message.startswith("the path ")
+        ):
+            variants = [
+                (f"the base placed {back * 100:.0f} cm back", 0.0, back)
+                for back in self.params.back_steps_m
+            ]
+        for change, rise, back in variants:
+            again = self._plan_one(spec, target, surface, base + rise, back)
+            if again[0].feasible:
+                noted = dataclasses.replace(
+                    again[0],
+                    message=f"{again[0].message}; {change} "
+                    f"(at first: {prediction.message})",
+                )
+                return noted, again[1]
+        return first
+
+    def _grasp_point(
+        self, spec: ApproachSpec, target: Target, raise_m: float
+    ) -> FloatArray:
+        """The approach's grasp point for the target, (3,) in the world [m].
+
+        Raised by ``raise_m``, but never nearer the object's top than _TOP_KEEP_M.
+        """
+        detection = target.detection
+        assert detection is not None
+        pose = self.robot.hsr.base_pose()
+        rotation = grasp_rotation(spec, detection, pose.yaw_rad)
+        grasp = grasp_point(
+            spec, detection, np.array([pose.x_m, pose.y_m]), rotation[:, 2]
+        )
+        if raise_m > 0.0:
+            top = detection.table_height_m + float(detection.box.size_m[2])
+            grasp[2] = max(grasp[2], min(grasp[2] + raise_m, top - _TOP_KEEP_M))
+        return grasp
+
+    def _plan_one(
+        self,
+        spec: ApproachSpec,
+        target: Target,
+        surface: str,
+        raise_m: float,
+        back_m: float,
     ) -> tuple[ApproachPrediction, GraspPlan | None]:
         p = self.params
         hsr = self.robot.hsr
         detection = target.detection
         assert detection is not None
         pose = hsr.base_pose()
-        base_xy = np.array([pose.x_m, pose.y_m])
         rotation = grasp_rotation(spec, detection, pose.yaw_rad)
-        grasp = grasp_point(spec, detection, base_xy)
-        if p.raise_grasp_m > 0.0:
-            # Higher on the object, never nearer its top than _TOP_KEEP_M: more
-            # room under the hand (a recovery after a collision).
-            top = detection.table_height_m + float(detection.box.size_m[2])
-            grasp[2] = max(grasp[2], min(grasp[2] + p.raise_grasp_m, top - _TOP_KEEP_M))
         axis = rotation[:, 2]
+        grasp = self._grasp_point(spec, target, raise_m)
         approach = grasp - spec.offset_m * axis
         forward = np.array([math.cos(pose.yaw_rad), math.sin(pose.yaw_rad), 0.0])
         pre_hand = approach - spec.pregrasp_back_m * forward
@@ -479,7 +565,9 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         # The fingers open, as they are on the approach.
         now[GRIPPER_JOINT] = hsr.spec.gripper.angle_for_width(p.open_width_m)
         reach = self.robot.server.reach_check
-        base_goal, now = self._place_base(spec, target, now, approach, rotation)
+        base_goal, now = self._place_base(
+            spec, target, now, approach, rotation, back_m=back_m
+        )
         pregrasp: dict[str, float] | None = None
         pregrasp_name: str | None = None
         error_m = math.inf
@@ -656,12 +744,15 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         now: dict[str, float],
         approach: FloatArray,
         rotation: FloatArray,
+        *,
+        back_m: float,
     ) -> tuple[tuple[float, float, float] | None, dict[str, float]]:
         """Where the base should stand for the arm to reach the approach point.
 
-        The whole-body reach check (base x-y free) from the approach's seeds; the
-        base never comes nearer the seen edge than ``min_edge_distance_m``, never
-        turns, and stays where it is when the move would be small.
+        The whole-body reach check (base x-y free) from the approach's seeds, then
+        ``back_m`` further back along the heading; the base never comes nearer the
+        seen edge than ``min_edge_distance_m``, never turns, and stays where it is
+        when the move would be small.
         """
         p = self.params
         best, _room, _error = self._best_reach(spec, now, approach, rotation, True)
@@ -669,7 +760,7 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
             return None, now
         yaw = now[BASE_JOINTS[2]]
         heading = np.array([math.cos(yaw), math.sin(yaw)])
-        xy = np.array([best[BASE_JOINTS[0]], best[BASE_JOINTS[1]]])
+        xy = np.array([best[BASE_JOINTS[0]], best[BASE_JOINTS[1]]]) - back_m * heading
         if target.near_edge_world is not None:
             edge = float(heading @ (np.asarray(target.near_edge_world[:2]) - xy))
             if edge < p.min_edge_distance_m:

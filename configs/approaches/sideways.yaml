@@ -8,12 +8,20 @@ description: >-
 orientation: sideways
 when:
   min_height_m: 0.03          # lower objects: the hand would meet the table
-  # No width limit: the grasp point is on the near side of what is seen (eq. 8),
-  # and the fingers close on that part of a wide object (the baseline grasps the
-  # bowl by its near wall).
+  # No width limit: on a wide object the grasp point is kept near its front
+  # (max_depth_m), and the fingers close on that part of it (the baseline grasps
+  # the bowl by its near wall).
 primitives: {high: grasp_dining, low: grasp_coffee}
 offset_m: 0.10
-grasp_point: visible_centroid
+# The centre of the box fitted to the visible points, not eq. 8's mean of them,
+# which lies 2-4 cm nearer the robot and closes the fingers on a chord at the
+# front of round objects (docs/perception.md; table1_plus measured the change on
+# the baseline). No deeper than 6 cm behind the box's near face: the palm is
+# 6.5 cm behind the grasp point. At least 3 cm above the table: the hand's lower
+# parts reach 2 cm below the grasp point.
+grasp_point: box_centre
+max_depth_m: 0.06
+min_height_above_table_m: 0.03
 wrist_yaw: fixed
 # When no pregrasp is found for the target: the baseline's, found with the reach
 # check for each surface class.

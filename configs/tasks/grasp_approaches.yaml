@@ -21,6 +21,7 @@ root:
         retry: {attempts: 5}
         child:
           skill: detect
+          params: {recentre: true}   # an object cut off by the view: look again
     - skill: align
     - skill: plan_grasp
       params:

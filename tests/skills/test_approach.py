@@ -28,6 +28,7 @@ from world.perception.plane import Plane
 from world.rotations import rotation_z
 
 TABLE_M = 0.74
+FORWARD = np.array([1.0, 0.0, 0.0])  # the approach axis: along the world's x
 
 
 def _seen(size: tuple[float, float, float], yaw: float = 0.0) -> Detection:
@@ -165,10 +166,10 @@ def test_grasp_point_rules() -> None:
     spec = load_approach("top_down")
     top = TABLE_M + 0.05
     np.testing.assert_allclose(
-        grasp_point(spec, seen, base), [0.6, 0.0, top - spec.depth_m], atol=1e-12
+        grasp_point(spec, seen, base, FORWARD), [0.6, 0.0, top - spec.depth_m], atol=1e-12
     )
     rim = load_approach("rim")
-    point = grasp_point(rim, seen, base)
+    point = grasp_point(rim, seen, base, FORWARD)
     np.testing.assert_allclose(point, [0.6 - 0.03, 0.0, top - rim.depth_m], atol=1e-12)
     centroid = ApproachSpec(
         name="c",
@@ -177,9 +178,45 @@ def test_grasp_point_rules() -> None:
         grasp_point=GraspPointRule.VISIBLE_CENTROID,
         min_height_above_table_m=0.04,
     )
-    point = grasp_point(centroid, seen, base)
+    point = grasp_point(centroid, seen, base, FORWARD)
     assert point[0] == pytest.approx(0.58)
     assert point[2] == pytest.approx(TABLE_M + 0.04)  # kept off the table
+
+
+def test_the_box_centre_stays_within_reach_of_the_fingers_behind_the_near_face() -> None:
+    def centre_rule(max_depth: float | None) -> ApproachSpec:
+        return ApproachSpec(
+            name="c",
+            orientation=Orientation.SIDEWAYS,
+            primitives={"any": "p"},  # type: ignore[dict-item]
+            grasp_point=GraspPointRule.BOX_CENTRE,
+            max_depth_m=max_depth,
+        )
+
+    base = np.array([0.0, 0.0])
+    # 0.16 m deep along the approach (its long side along x): the centre is 8 cm
+    # behind the near face at x = 0.52; the limit keeps the grasp 4.5 cm behind it.
+    deep = _seen((0.16, 0.06, 0.20))
+    assert grasp_point(centre_rule(None), deep, base, FORWARD)[0] == pytest.approx(0.6)
+    point = grasp_point(centre_rule(0.045), deep, base, FORWARD)
+    np.testing.assert_allclose(point, [0.52 + 0.045, 0.0, TABLE_M + 0.1], atol=1e-12)
+    # The same box turned a quarter: 6 cm deep, the centre 3 cm in, no change.
+    turned = _seen((0.16, 0.06, 0.20), yaw=math.pi / 2)
+    np.testing.assert_allclose(
+        grasp_point(centre_rule(0.045), turned, base, FORWARD),
+        [0.6, 0.0, TABLE_M + 0.1],
+        atol=1e-12,
+    )
+    # An approach along the world's y meets the same deep box on its 6 cm side.
+    sideways = np.array([0.0, 1.0, 0.0])
+    np.testing.assert_allclose(
+        grasp_point(centre_rule(0.02), deep, base, sideways),
+        [0.6, -0.01, TABLE_M + 0.1],
+        atol=1e-12,
+    )
+    # Straight down: no depth into the box to limit.
+    down = np.array([0.0, 0.0, -1.0])
+    assert grasp_point(centre_rule(0.01), deep, base, down)[0] == pytest.approx(0.6)
 
 
 def test_every_shipped_approach_names_primitives_of_the_library() -> None:

@@ -178,3 +178,31 @@ def test_an_object_on_another_surface_than_before_is_not_taken(rig: Rig) -> None
     py_trees.blackboard.Blackboard.set("/" + TARGET_POSE, before)
     again = Detect(params=DetectParams(tilts_rad=(-0.45,), same_surface_m=0.05))
     assert driver.run_skill(again) == Status.SUCCESS
+
+
+def test_an_object_cut_off_by_the_image_border_is_looked_at_again(rig: Rig) -> None:
+    from world import ObjectPlacement
+
+    # Far to the right at the dining table: from the start pose the first tilt's
+    # view cuts the box at its right border, and the box fitted to what is left
+    # is short across.
+    aside = ObjectPlacement(x_from_near_edge_m=0.1, y_m=-0.3, yaw_rad=0.0)
+    driver = SkillDriver(rig, seed=0, placement=aside)
+    once = Detect(params=DetectParams(tilts_rad=(-0.45,)))  # recentre is off
+    assert driver.run_skill(once) == Status.SUCCESS
+    cut = driver.target().detection
+    assert cut is not None and "right" in cut.cut_off
+    assert cut.box.size_m[1] < BOX_SIZE_M[1] - 0.02  # the cut-off side is short
+    assert "cut off at the right" in once.feedback_message
+
+    driver = SkillDriver(rig, seed=0, placement=aside)
+    again = Detect(params=DetectParams(tilts_rad=(-0.45,), recentre=True))
+    assert driver.run_skill(again) == Status.SUCCESS
+    seen = driver.target().detection
+    assert seen is not None and seen.cut_off == ()
+    np.testing.assert_allclose(seen.box.size_m, BOX_SIZE_M, atol=EXTENT_TOL_M)
+    # It looked with the head turned right, and sends the head back to the sweep.
+    driver.advance(3.0)
+    pan, tilt = rig.robot.hsr.joint_positions(("head_pan_joint", "head_tilt_joint"))
+    assert pan == pytest.approx(0.0, abs=0.02)
+    assert tilt == pytest.approx(-0.45, abs=0.02)

@@ -80,3 +80,49 @@ def test_planning_again_prefers_an_approach_not_yet_tried(tmp_path: Path) -> Non
     assert {"sideways", "top_down"} <= set(feasible)
     assert plan["tried"] == ["sideways"]
     assert plan["approach"] == "top_down"
+
+
+def test_a_forearm_over_the_table_is_cleared_by_grasping_higher(tmp_path: Path) -> None:
+    # At the dining table a mug far from the edge (seed 110) puts the forearm under
+    # the reach over the table top: planned at the box centre, the sweep predicts
+    # it meeting the table; raising the grasp on the mug clears it.
+    def plan_only(raise_steps: str) -> TrialRecord:
+        tree = tmp_path / f"plan_{len(raise_steps)}.yaml"
+        tree.write_text(
+            "name: plan_only\n"
+            "root:\n"
+            "  sequence: s\n"
+            "  memory: true\n"
+            "  children:\n"
+            "    - skill: detect\n"
+            "    - skill: align\n"
+            "    - skill: plan_grasp\n"
+            f"      params: {{approaches: [sideways], raise_steps_m: {raise_steps}}}\n"
+        )
+        return run_trial(
+            TrialRequest(task=tree, scene="dining_table", object="mug", seed=110)
+        )
+
+    level = plan_only("[]")
+    assert level.failure is not None, level.status
+    assert level.failure.reason == "predicted_collision", level.failure
+    assert "arm_roll_forearm meets the table" in level.failure.message
+    raised = plan_only("[0.01, 0.02, 0.03]")
+    assert raised.succeeded, raised.failure
+    plan = raised.grasp_plan
+    assert plan is not None and plan["approach"] == "sideways"
+    message = plan["ranking"][0]["message"]
+    assert "the grasp raised" in message and "arm_roll_forearm meets the table" in message
+
+
+def test_plan_grasp_params_validate() -> None:
+    import pytest
+
+    from skills.plan_grasp import PlanGraspParams
+
+    assert PlanGraspParams(raise_steps_m=()).raise_steps_m == ()
+    for bad in ((0.02, 0.01), (0.0,), (0.01, 0.01), (0.3,)):
+        with pytest.raises(ValueError, match="raise_steps_m must rise"):
+            PlanGraspParams(raise_steps_m=bad)
+    with pytest.raises(ValueError, match="raise_grasp_m"):
+        PlanGraspParams(raise_grasp_m=-0.01)

@@ -248,3 +248,18 @@ def test_a_sliver_touching_a_large_object_in_the_image_is_part_of_it() -> None:
     assert [g.size for g in cluster_objects(_cloud(depth), mask, settings)] == [630]
     apart = ClusterSettings(min_points=10, merge_distance_m=0.01, fragment_fraction=0.0)
     assert [g.size for g in cluster_objects(_cloud(depth), mask, apart)] == [600, 30]
+
+
+def test_the_image_borders_an_object_touches() -> None:
+    from world.perception.perception import image_borders_touched
+
+    shape = (480, 640)
+    inside = np.array([[100, 100], [300, 200]], dtype=np.int32)
+    assert image_borders_touched(inside, shape, 2) == ()
+    # The grid's last row is 478 at a stride of 2, its last column 638.
+    corner = np.array([[638, 478], [300, 200]], dtype=np.int32)
+    assert image_borders_touched(corner, shape, 2) == ("bottom", "right")
+    assert image_borders_touched(corner, shape, 1) == ()  # not the last pixel
+    top_left = np.array([[0, 0]], dtype=np.int32)
+    assert image_borders_touched(top_left, shape, 2) == ("top", "left")
+    assert image_borders_touched(np.zeros((0, 2), dtype=np.int32), shape, 2) == ()

@@ -86,6 +86,9 @@ class Detection:
         n_candidates: objects found on the surface.
         points_world: the object's visible points, (n_points, 3) [m], for logging.
         rgb: their colours, ``uint8 (n_points, 3)``.
+        cut_off: the image borders the object's pixels touch (``"top"``,
+            ``"bottom"``, ``"left"``, ``"right"``): part of it may lie outside
+            the view, and its box is then short on that side.
     """
 
     time_s: float
@@ -101,6 +104,7 @@ class Detection:
     n_candidates: int
     points_world: NDArray[np.float64]
     rgb: NDArray[np.uint8]
+    cut_off: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         for name in ("position_world", "centroid_world", "points_world", "rgb"):

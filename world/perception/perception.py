@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import NDArray
 
 from common import SPEC_CONFIG
 from world.errors import UnknownNameError
@@ -30,7 +31,33 @@ from world.perception.plane import PlaneSearch
 from world.perception.segmentation import ObjectCandidate, Segmentation, segment_cloud
 from world.robot.readings import RGBDFrame
 
-__all__ = ("Perception", "PerceptionParams")
+__all__ = ("Perception", "PerceptionParams", "image_borders_touched")
+
+
+def image_borders_touched(
+    pixels_uv: NDArray[np.int32], shape: tuple[int, ...], stride: int
+) -> tuple[str, ...]:
+    """The image borders that pixels lie on (within one grid step).
+
+    Args:
+        pixels_uv: image columns and rows, ``(n, 2)`` [px].
+        shape: the image's ``(rows, columns)`` [px].
+        stride: the grid's pixel step [px].
+
+    Returns:
+        A subset of ``("top", "bottom", "left", "right")``, in that order.
+    """
+    if len(pixels_uv) == 0:
+        return ()
+    rows, cols = int(shape[0]), int(shape[1])
+    u, v = pixels_uv[:, 0], pixels_uv[:, 1]
+    touched = (
+        ("top", int(v.min()) < stride),
+        ("bottom", int(v.max()) >= rows - stride),
+        ("left", int(u.min()) < stride),
+        ("right", int(u.max()) >= cols - stride),
+    )
+    return tuple(side for side, hit in touched if hit)
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -288,4 +315,7 @@ class Perception:
             n_candidates=len(seg.candidates),
             points_world=np.array(c.points_world[keep], dtype=np.float64),
             rgb=np.array(c.rgb[keep], dtype=np.uint8),
+            cut_off=image_borders_touched(
+                c.pixels_uv, frame.depth_m.shape, p.pixel_stride
+            ),
         )
