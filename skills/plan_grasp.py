@@ -151,6 +151,9 @@ class PlanGraspParams:
             hand comes too near the body for the arm: its flex joint at the
             upright limit), plan again with the base placed this much further
             back, each in turn [m].
+        min_pinch_m: a grasp raised so the closing fingertips clear the table
+            must still have them at least this far below the object's top (the
+            pads pinch its side) [m].
         prefer_untried: rank feasible approaches not yet chosen in this run
             (the previous plan on the blackboard lists them) before those
             already tried: a recovery grasps "with the next approach", and falls
@@ -177,6 +180,7 @@ class PlanGraspParams:
     raise_grasp_m: float = 0.0
     raise_steps_m: tuple[float, ...] = (0.01, 0.02, 0.03)
     back_steps_m: tuple[float, ...] = (0.05, 0.10)
+    min_pinch_m: float = 0.008
     prefer_untried: bool = False
 
     def __post_init__(self) -> None:
@@ -696,7 +700,10 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         if tips < p.table_margin_m:
             rise = p.table_margin_m - tips + 0.002
             top = detection.table_height_m + float(detection.box.size_m[2])
-            if grasp[2] + rise > top - 0.005:
+            # Raised, the fingertips are table_margin_m (+2 mm) above the table:
+            # their pads must still reach min_pinch_m down the object's side.
+            tips_height = detection.table_height_m + p.table_margin_m + 0.002
+            if tips_height > top - p.min_pinch_m:
                 return fail(
                     FailureReason.PREDICTED_COLLISION,
                     f"the closing fingers meet the table (clearance "

@@ -166,7 +166,9 @@ def test_grasp_point_rules() -> None:
     spec = load_approach("top_down")
     top = TABLE_M + 0.05
     np.testing.assert_allclose(
-        grasp_point(spec, seen, base, FORWARD), [0.6, 0.0, top - spec.depth_m], atol=1e-12
+        grasp_point(spec, seen, base, FORWARD),
+        [0.6, 0.0, top - spec.depth_m],
+        atol=1e-12,
     )
     rim = load_approach("rim")
     point = grasp_point(rim, seen, base, FORWARD)
@@ -183,7 +185,9 @@ def test_grasp_point_rules() -> None:
     assert point[2] == pytest.approx(TABLE_M + 0.04)  # kept off the table
 
 
-def test_the_box_centre_stays_within_reach_of_the_fingers_behind_the_near_face() -> None:
+def test_the_box_centre_stays_within_reach_of_the_fingers_behind_the_near_face() -> (
+    None
+):
     def centre_rule(max_depth: float | None) -> ApproachSpec:
         return ApproachSpec(
             name="c",

@@ -18,12 +18,12 @@ def _trial(scene: str, obj: str, seed: int) -> TrialRecord:
     return run_trial(TrialRequest(task=TASK, scene=scene, object=obj, seed=seed))
 
 
-def test_the_planned_sideways_approach_grasps_the_mug_on_the_coffee_table(
+def test_the_planned_sideways_approach_grasps_the_cup_on_the_coffee_table(
     tmp_path: Path,
 ) -> None:
     rrd = tmp_path / "trial.rrd"
     record = run_trial(
-        TrialRequest(task=TASK, scene="coffee_table", object="mug", seed=101, rrd=rrd)
+        TrialRequest(task=TASK, scene="coffee_table", object="cup", seed=101, rrd=rrd)
     )
     assert record.status == "success", record.failure
     assert record.referee.success, record.referee
@@ -112,7 +112,9 @@ def test_a_forearm_over_the_table_is_cleared_by_grasping_higher(tmp_path: Path) 
     plan = raised.grasp_plan
     assert plan is not None and plan["approach"] == "sideways"
     message = plan["ranking"][0]["message"]
-    assert "the grasp raised" in message and "arm_roll_forearm meets the table" in message
+    assert (
+        "the grasp raised" in message and "arm_roll_forearm meets the table" in message
+    )
 
 
 def test_plan_grasp_params_validate() -> None:
@@ -126,3 +128,27 @@ def test_plan_grasp_params_validate() -> None:
             PlanGraspParams(raise_steps_m=bad)
     with pytest.raises(ValueError, match="raise_grasp_m"):
         PlanGraspParams(raise_grasp_m=-0.01)
+
+
+def test_the_flat_sponge_is_planned_as_a_pinch_from_above(tmp_path: Path) -> None:
+    # On the coffee table the closing fingers, which swing down as they close,
+    # would meet the table at the sponge's top-face grasp point: the grasp is
+    # raised until they clear it, their tips still below the sponge's top.
+    tree = tmp_path / "plan_sponge.yaml"
+    tree.write_text(
+        "name: plan_sponge\n"
+        "root:\n"
+        "  sequence: s\n"
+        "  memory: true\n"
+        "  children:\n"
+        "    - skill: detect\n"
+        "    - skill: align\n"
+        "    - skill: plan_grasp\n"
+    )
+    record = run_trial(
+        TrialRequest(task=tree, scene="coffee_table", object="sponge", seed=101)
+    )
+    assert record.succeeded, record.failure
+    plan = record.grasp_plan
+    assert plan is not None and plan["approach"] == "top_down"
+    assert plan["predicted_failure"] is None
