@@ -48,6 +48,7 @@ __all__ = (
     "Applicability",
     "ApproachSpec",
     "GraspPointRule",
+    "InsertRule",
     "Orientation",
     "WristYawRule",
     "applicable",
@@ -93,6 +94,13 @@ class GraspPointRule(enum.StrEnum):
     BOX_CENTRE = "box_centre"
     TOP_FACE = "top_face"
     RIM = "rim"
+
+
+class InsertRule(enum.StrEnum):
+    """Which way the straight move in goes, from the approach point to the grasp."""
+
+    APPROACH = "approach"
+    VERTICAL = "vertical"
 
 
 class WristYawRule(enum.StrEnum):
@@ -146,7 +154,13 @@ class ApproachSpec:
         when: when it applies.
         primitives: the library's primitive per surface class (``high``, ``low``,
             ``any``).
-        offset_m: the primitive ends this far back along the approach axis [m].
+        offset_m: the primitive ends this far back from the grasp point, along the
+            approach axis (``insert: approach``) or straight above it
+            (``insert: vertical``) [m]; a straight move covers the rest.
+        insert: the straight move in's direction: ``approach`` (along the
+            approach axis) or ``vertical`` (straight down: a palm-down hand
+            turned to the box's yaw would otherwise move sideways to the base,
+            which the arm alone cannot do while it holds the orientation).
         grasp_point: the grasp-point rule.
         depth_m: for ``top_face`` and ``rim``, how far below the top the fingers
             close [m].
@@ -174,6 +188,7 @@ class ApproachSpec:
     when: Applicability = field(default_factory=Applicability)
     primitives: Mapping[Surface, str]
     offset_m: Annotated[float, Field(gt=0.0, le=0.5)] = 0.10
+    insert: InsertRule = InsertRule.APPROACH
     grasp_point: GraspPointRule = GraspPointRule.VISIBLE_CENTROID
     depth_m: Metres = 0.02
     wrist_yaw: WristYawRule = WristYawRule.FIXED

@@ -42,6 +42,7 @@ from common import SPEC_CONFIG
 from common.errors import InputError
 from skills.approach import (
     ApproachSpec,
+    InsertRule,
     applicable,
     grasp_point,
     grasp_rotation,
@@ -100,6 +101,10 @@ _FINGER_GEOMS = (
 )
 
 
+#: The straight move in of an ``insert: vertical`` approach.
+_DOWN = np.array([0.0, 0.0, -1.0])
+_DOWN.setflags(write=False)
+
 #: A raised grasp point stays at least this far below the object's top [m].
 _TOP_KEEP_M = 0.02
 
@@ -154,6 +159,9 @@ class PlanGraspParams:
         min_pinch_m: a grasp raised so the closing fingertips clear the table
             must still have them at least this far below the object's top (the
             pads pinch its side) [m].
+        closing_squeeze_m: the closing check puts the fingers this much narrower
+            than the object seen: a soft object gives under the grip, and the
+            fingers swing further forward as they close further [m].
         prefer_untried: rank feasible approaches not yet chosen in this run
             (the previous plan on the blackboard lists them) before those
             already tried: a recovery grasps "with the next approach", and falls
@@ -181,6 +189,7 @@ class PlanGraspParams:
     raise_steps_m: tuple[float, ...] = (0.01, 0.02, 0.03)
     back_steps_m: tuple[float, ...] = (0.05, 0.10)
     min_pinch_m: float = 0.008
+    closing_squeeze_m: float = 0.01
     prefer_untried: bool = False
 
     def __post_init__(self) -> None:
@@ -275,6 +284,10 @@ class GraspPlan:
             "primitive": self.primitive,
             "predicted_failure": predicted,
             "base_moved": self.base_world is not None,
+            "grasp_point_world": [round(float(v), 4) for v in self.grasp_point_world],
+            "approach_point_world": [
+                round(float(v), 4) for v in self.approach_point_world
+            ],
             # the approaches earlier plans of the run chose (only after a
             # recovery planned again, so earlier records compare as before)
             **({"tried": list(self.tried[:-1])} if len(self.tried) > 1 else {}),
@@ -518,7 +531,8 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         rotation = grasp_rotation(spec, detection, pose.yaw_rad)
         axis = rotation[:, 2]
         grasp = self._grasp_point(spec, target, raise_m)
-        approach = grasp - spec.offset_m * axis
+        inward = axis if spec.insert is InsertRule.APPROACH else _DOWN
+        approach = grasp - spec.offset_m * inward
         forward = np.array([math.cos(pose.yaw_rad), math.sin(pose.yaw_rad), 0.0])
         pre_hand = approach - spec.pregrasp_back_m * forward
         pre_hand[2] += spec.pregrasp_up_m
@@ -690,7 +704,9 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         # table, within the object's height.
         closed = dict(state)
         width = width_across_fingers(spec, detection, pose.yaw_rad)
-        closed[GRIPPER_JOINT] = hsr.spec.gripper.angle_for_width(max(width, 0.0))
+        closed[GRIPPER_JOINT] = hsr.spec.gripper.angle_for_width(
+            max(width - p.closing_squeeze_m, 0.0)
+        )
         table_only = [ob for ob in obstacles if ob.name == "table"]
         fingers = [g for g in self._collision.geom_names if g not in _FINGER_GEOMS]
         tips = min(

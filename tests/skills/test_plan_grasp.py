@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
+
 from executive.recording.reader import RecordingReader
 from executive.trial import TrialRequest, run_trial
 from executive.trial.record import TrialRecord
@@ -118,8 +120,6 @@ def test_a_forearm_over_the_table_is_cleared_by_grasping_higher(tmp_path: Path) 
 
 
 def test_plan_grasp_params_validate() -> None:
-    import pytest
-
     from skills.plan_grasp import PlanGraspParams
 
     assert PlanGraspParams(raise_steps_m=()).raise_steps_m == ()
@@ -152,3 +152,9 @@ def test_the_flat_sponge_is_planned_as_a_pinch_from_above(tmp_path: Path) -> Non
     plan = record.grasp_plan
     assert plan is not None and plan["approach"] == "top_down"
     assert plan["predicted_failure"] is None
+    # The straight move in goes straight down (insert: vertical), from the
+    # approach's offset above the grasp point.
+    grasp = plan["grasp_point_world"]
+    above = plan["approach_point_world"]
+    assert above[:2] == grasp[:2]
+    assert above[2] - grasp[2] == pytest.approx(0.05, abs=1e-3)
