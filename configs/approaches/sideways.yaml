@@ -8,9 +8,9 @@ description: >-
 orientation: sideways
 when:
   min_height_m: 0.03          # lower objects: the hand would meet the table
-  # No width limit: on a wide object the grasp point is kept near its front
-  # (max_depth_m), and the fingers close on that part of it (the baseline grasps
-  # the bowl by its near wall).
+  # Objects the fingers can close around (the opening is 0.137 m); a wider one
+  # (the bowl) is grasped by its near wall (sideways_wall.yaml).
+  max_width_m: 0.13
 primitives: {high: grasp_dining, low: grasp_coffee}
 offset_m: 0.10
 # The centre of the box fitted to the visible points, not eq. 8's mean of them,

@@ -25,7 +25,7 @@ root:
     - skill: align
     - skill: plan_grasp
       params:
-        approaches: [sideways, top_down, rim]   # in order of preference
+        approaches: [sideways, sideways_wall, top_down, rim]   # in order of preference
         enforce: "{enforce}"
     - skill: pregrasp
     - skill: grasp

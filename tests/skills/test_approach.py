@@ -132,18 +132,23 @@ def test_angled_tilts_the_approach_axis_down_by_its_pitch() -> None:
 
 
 def test_what_applies_follows_what_was_seen() -> None:
-    specs = load_approaches(["sideways", "top_down", "rim"])
+    specs = load_approaches(["sideways", "sideways_wall", "top_down", "rim"])
     sponge = _seen((0.09, 0.06, 0.014), yaw=1.5)
     kept, why = applicable(specs, sponge, "high", 0.0)
     assert [s.name for s in kept] == ["top_down"]
     assert "cm high" in why["sideways"]
     bowl = _seen((0.16, 0.16, 0.06))
     kept, why = applicable(specs, bowl, "high", 0.0)
-    assert [s.name for s in kept] == ["sideways", "rim"]  # its near wall, or the rim
+    assert [s.name for s in kept] == [
+        "sideways_wall",
+        "rim",
+    ]  # its near wall, or the rim
+    assert "across the fingers" in why["sideways"]  # too wide to close around
     assert "across the fingers" in why["top_down"]
     mug = _seen((0.09, 0.08, 0.10))
-    kept, _ = applicable(specs, mug, "low", 0.0)
+    kept, why = applicable(specs, mug, "low", 0.0)
     assert [s.name for s in kept] == ["sideways", "top_down"]
+    assert "wide, needs at least" in why["sideways_wall"]
 
 
 def test_a_box_turned_across_is_too_wide_for_a_width_limit() -> None:
