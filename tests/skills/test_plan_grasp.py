@@ -158,3 +158,25 @@ def test_the_flat_sponge_is_planned_as_a_pinch_from_above(tmp_path: Path) -> Non
     above = plan["approach_point_world"]
     assert above[:2] == grasp[:2]
     assert above[2] - grasp[2] == pytest.approx(0.05, abs=1e-3)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("approach", "scene", "obj", "seed"),
+    [
+        ("sideways", "dining_table", "noodle_box", 101),
+        ("sideways", "coffee_table", "noodle_box", 101),
+        ("sideways_wall", "dining_table", "bowl", 101),
+        ("sideways_wall", "coffee_table", "bowl", 101),
+        ("top_down", "dining_table", "sponge", 102),
+        ("top_down", "coffee_table", "sponge", 101),
+    ],
+)
+def test_each_approach_grasps_its_representative_object_on_both_tables(
+    approach: str, scene: str, obj: str, seed: int
+) -> None:
+    record = _trial(scene, obj, seed)
+    assert record.status == "success", record.failure
+    assert record.referee.success, record.referee
+    plan = record.grasp_plan
+    assert plan is not None and plan["approach"] == approach, plan
