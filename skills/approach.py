@@ -129,7 +129,8 @@ class Applicability:
         max_height_m: ... and at most this high [m].
         max_width_m: its width across the fingers is at most this [m] (the
             opening is 0.137 m; the fingers need some room).
-        min_width_m: ... and at least this [m] (a rim grasp is for wide objects).
+        min_width_m: ... and its side along the finger axis at least this [m]
+            (a rim grasp, or the near wall, is for objects wider than the opening).
     """
 
     __pydantic_config__ = SPEC_CONFIG
@@ -314,11 +315,18 @@ def width_across_fingers(
     nearer the finger axis (the short side for a box facing the robot within 45
     degrees, the long side for one turned across).
     """
+    if spec.grasp_point is GraspPointRule.RIM:
+        return 0.0  # the fingers close on the rim's wall, not across the object
+    return _along_finger_axis(spec, detection, base_yaw_rad)
+
+
+def _along_finger_axis(
+    spec: ApproachSpec, detection: Detection, base_yaw_rad: float
+) -> float:
+    """The fitted box's side along the hand's finger axis [m]."""
     long_m, short_m = float(detection.box.size_m[0]), float(detection.box.size_m[1])
     if spec.wrist_yaw is WristYawRule.BOX_YAW:
         return short_m
-    if spec.grasp_point is GraspPointRule.RIM:
-        return 0.0  # the fingers close on the rim's wall, not across the object
     delta = math.remainder(float(detection.box.yaw_rad) - base_yaw_rad, math.pi)
     return short_m if abs(delta) <= math.pi / 4.0 else long_m
 
@@ -341,7 +349,10 @@ def applicable(
     for spec in approaches:
         when = spec.when
         width = width_across_fingers(spec, detection, base_yaw_rad)
-        span = max(float(detection.box.size_m[0]), float(detection.box.size_m[1]))
+        # The object's side along the finger axis (for a rim grasp too, whose
+        # fingers close on the wall): a minimum width is about what the open
+        # hand meets, not the object's longest side.
+        span = _along_finger_axis(spec, detection, base_yaw_rad)
         if when.surface is not Surface.ANY and when.surface.value != surface:
             reasons[spec.name] = f"for {when.surface.value} surfaces, this is {surface}"
         elif spec.primitive_for(surface) is None:
@@ -358,7 +369,7 @@ def applicable(
             )
         elif span < when.min_width_m:
             reasons[spec.name] = (
-                f"object {span * 100:.1f} cm wide, needs at least "
+                f"{span * 100:.1f} cm across the fingers, needs at least "
                 f"{when.min_width_m * 100:.1f} cm"
             )
         else:

@@ -7,8 +7,8 @@ skill fails with ``not_detected``. With ``recentre``, a detection cut off by the
 image's border (part of the object outside the view: its box is short on that
 side) is not taken at once: the head turns to centre the object's visible points
 and looks again, and the new view is taken (the cut one only if the object is not
-found there); then the head goes back to the sweep's tilt, where the arm's moves
-expect it.
+found there); the skill succeeds once the head is back at the sweep's tilt, where
+the arm's moves expect it.
 """
 
 from __future__ import annotations
@@ -35,6 +35,11 @@ __all__ = ("Detect", "DetectParams")
 
 #: The head counts as still below this joint speed [rad/s].
 _HEAD_STILL_RADPS = 0.02
+#: After a centred look the head counts as back within this of the sweep's
+#: angles [rad] ...
+_HEAD_AT_RAD = 0.03
+#: ... and the skill stops waiting for it after this long [s].
+_BACK_WITHIN_S = 4.0
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -102,12 +107,14 @@ class Detect(Skill[DetectParams]):
         self._since_s = 0.0
         self._last_message = ""
         self._cut: tuple[Detection, RGBDFrame] | None = None
+        self._seen: tuple[Detection, RGBDFrame] | None = None
 
     def initialise(self) -> None:
         """Point the head at the first tilt."""
         self._tilt = 0
         self._last_message = ""
         self._cut = None
+        self._seen = None
         self._look()
 
     def _look(self) -> None:
@@ -115,6 +122,16 @@ class Detect(Skill[DetectParams]):
             self.params.pan_rad, self.params.tilts_rad[self._tilt]
         )
         self._since_s = self.context.clock.now()
+
+    def _head_back(self) -> bool:
+        """Whether the head is at the sweep's angles (or has had long enough)."""
+        if self.context.clock.now() - self._since_s >= _BACK_WITHIN_S:
+            return True
+        want = (self.params.pan_rad, self.params.tilts_rad[self._tilt])
+        have = self._robot.hsr.joint_positions(HEAD_JOINTS)
+        return all(
+            abs(float(h) - w) < _HEAD_AT_RAD for h, w in zip(have, want, strict=True)
+        )
 
     def _settled(self) -> bool:
         elapsed = self.context.clock.now() - self._since_s
@@ -127,6 +144,11 @@ class Detect(Skill[DetectParams]):
 
     def update(self) -> Status:
         """Wait for the head, then capture and detect; try the next tilt if needed."""
+        if self._seen is not None:
+            # Back to where the sweep looked, then the target.
+            if self._head_back():
+                return self._found(*self._seen)
+            return Status.RUNNING
         if not self._settled():
             self.feedback_message = (
                 "looking again, the object centred"
@@ -145,10 +167,10 @@ class Detect(Skill[DetectParams]):
                 self._cut = (result, frame)
                 self._centre_on(result)
                 return Status.RUNNING
-            return self._found(result, frame)
+            return self._found_or_return(result, frame)
         if self._cut is not None:
             # Looking at it again lost it: the cut-off view is all there is.
-            return self._found(*self._cut)
+            return self._found_or_return(*self._cut)
         if isinstance(result, Detection):
             self._last_message = refused or ""
         else:
@@ -162,6 +184,20 @@ class Detect(Skill[DetectParams]):
                 f"(last: {self._last_message})",
             )
         self._look()
+        return Status.RUNNING
+
+    def _found_or_return(self, result: Detection, frame: RGBDFrame) -> Status:
+        """The target now, or after the head is back from a centred look.
+
+        Turned down and aside the head is in the way of the arm's moves, which
+        are planned for the sweep's tilt: it goes back there, and the skill
+        succeeds once it has settled (the detection is the centred one).
+        """
+        if self._cut is None:
+            return self._found(result, frame)
+        self._seen = (result, frame)
+        self._look()
+        self.feedback_message = "found; the head going back to the sweep's tilt"
         return Status.RUNNING
 
     def _found(self, result: Detection, frame: RGBDFrame) -> Status:
@@ -184,10 +220,6 @@ class Detect(Skill[DetectParams]):
                 frame=frame,
             ),
         )
-        if self._cut is not None:
-            # Back to where the sweep looked: the arm's moves are planned for the
-            # head there (turned down and aside it is in the way of the hand).
-            self._look()
         cut = f" (cut off at the {', '.join(result.cut_off)})" if result.cut_off else ""
         self.feedback_message = (
             f"found {result.label or 'an object'} at "

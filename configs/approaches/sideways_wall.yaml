@@ -10,7 +10,7 @@ description: >-
 orientation: sideways
 when:
   min_height_m: 0.03
-  min_width_m: 0.13           # its longer side at least this; planned after sideways
+  min_width_m: 0.13           # only what the fingers cannot close around
 primitives: {high: grasp_dining, low: grasp_coffee}
 offset_m: 0.10
 grasp_point: visible_centroid

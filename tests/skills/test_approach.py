@@ -148,7 +148,13 @@ def test_what_applies_follows_what_was_seen() -> None:
     mug = _seen((0.09, 0.08, 0.10))
     kept, why = applicable(specs, mug, "low", 0.0)
     assert [s.name for s in kept] == ["sideways", "top_down"]
-    assert "wide, needs at least" in why["sideways_wall"]
+    assert "across the fingers, needs at least" in why["sideways_wall"]
+    # A box deeper than the opening but narrow across the fingers (the cookies
+    # box turned to show its narrow side) is for the fingers to close around.
+    cookies = _seen((0.158, 0.06, 0.21), yaw=0.0)
+    kept, why = applicable(specs, cookies, "high", 0.0)
+    assert [s.name for s in kept] == ["sideways"]
+    assert "6.0 cm across the fingers, needs at least" in why["sideways_wall"]
 
 
 def test_a_box_turned_across_is_too_wide_for_a_width_limit() -> None:

@@ -201,8 +201,9 @@ def test_an_object_cut_off_by_the_image_border_is_looked_at_again(rig: Rig) -> N
     seen = driver.target().detection
     assert seen is not None and seen.cut_off == ()
     np.testing.assert_allclose(seen.box.size_m, BOX_SIZE_M, atol=EXTENT_TOL_M)
-    # It looked with the head turned right, and sends the head back to the sweep.
-    driver.advance(3.0)
+    # It looked with the head turned right, and succeeds with the head back at
+    # the sweep's tilt, where the arm's moves expect it.
     pan, tilt = rig.robot.hsr.joint_positions(("head_pan_joint", "head_tilt_joint"))
-    assert pan == pytest.approx(0.0, abs=0.02)
-    assert tilt == pytest.approx(-0.45, abs=0.02)
+    assert pan == pytest.approx(0.0, abs=0.03)
+    assert tilt == pytest.approx(-0.45, abs=0.03)
+    assert "found" in again.feedback_message

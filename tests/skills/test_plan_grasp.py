@@ -40,15 +40,17 @@ def test_the_planned_sideways_approach_grasps_the_cup_on_the_coffee_table(
 
 
 def test_a_predicted_failure_ends_the_pick_up_before_the_arm_moves() -> None:
-    # The sponge is too low for the sideways grasp and too narrow a target for the
-    # rim; the top-down pregrasp is out of the palm-down hand's reach at this table.
-    record = _trial("dining_table", "sponge", 101)
+    # The light ball 0.28 m from the dining table's edge (seed 104): sideways, the
+    # forearm would lie on the table top even with the grasp raised as far as the
+    # ball allows; the top-down pregrasp is out of the palm-down hand's reach.
+    record = _trial("dining_table", "light_ball", 104)
     failure = record.failure
     assert failure is not None
     assert failure.node == "pick_up/plan_grasp", failure
-    assert failure.reason in ("unreachable", "predicted_collision"), failure
-    assert "sideways: does not apply" in failure.message
-    assert "top_down:" in failure.message
+    assert failure.reason == "predicted_collision", failure
+    assert "sideways: arm_roll_forearm meets the table" in failure.message
+    assert "top_down: no pregrasp" in failure.message
+    assert "sideways_wall: does not apply" in failure.message
     # Nothing touched the table: the arm never left the alignment pose.
     assert record.referee.max_table_force_N in (None, 0.0)
     assert record.paths.planned == ()  # no hand motion was sent
