@@ -4,11 +4,14 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+from common.errors import InputError
+
 __all__ = (
     "InputTypeError",
     "InvalidKeyError",
     "MissingInputError",
     "SkillError",
+    "SkillInputError",
     "SkillSetupError",
     "UnknownPortError",
 )
@@ -38,6 +41,29 @@ class SkillSetupError(SkillError):
         self.skill = skill
         self.problem = problem
         super().__init__(f"skill {skill!r}: {problem}")
+
+
+class SkillInputError(SkillSetupError, InputError):
+    """A skill's setup met bad user input (exit code 2 on the command line).
+
+    A named file, approach or primitive that cannot be used.
+
+    Args:
+        skill: the node name.
+        error: the input error, whose file, line and valid choices the message
+            keeps.
+    """
+
+    def __init__(self, skill: str, error: InputError) -> None:
+        self.skill = skill
+        InputError.__init__(
+            self,
+            f"skill {skill!r}: {error.problem}",
+            source=error.source,
+            line=error.line,
+            choices=error.choices,
+            fix=error.fix,
+        )
 
 
 class UnknownPortError(SkillError):

@@ -26,7 +26,7 @@ from primitives import DMPStepper
 from primitives.errors import UnknownNameError
 from skills.approach import sideways_orientation
 from skills.context import RobotHandles
-from skills.errors import SkillSetupError
+from skills.errors import SkillInputError
 from skills.failure import FailureReason
 from skills.grip import grip_problem
 from skills.hand_motion import primitive_approach, straight_move
@@ -103,7 +103,7 @@ class Grasp(SequencedSkill[GraspParams]):
             try:
                 robot.library.primitive(self.params.primitive).subset(("x", "y", "z"))
             except UnknownNameError as exc:
-                raise SkillSetupError(self.name, str(exc)) from exc
+                raise SkillInputError(self.name, exc) from exc
 
     def plan(self) -> Sequence[Step]:
         """Open, approach, insert, close, verify: built from the target now.

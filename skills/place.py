@@ -34,7 +34,7 @@ from common import SPEC_CONFIG
 from primitives.errors import UnknownNameError
 from skills.approach import sideways_orientation
 from skills.context import RobotHandles
-from skills.errors import SkillSetupError
+from skills.errors import SkillInputError
 from skills.failure import FailureReason
 from skills.grip import grip_problem
 from skills.hand_motion import primitive_approach, straight_move
@@ -245,7 +245,7 @@ class Place(SequencedSkill[PlaceParams]):
             try:
                 robot.library.primitive(self.params.primitive).subset(("x", "y", "z"))
             except UnknownNameError as exc:
-                raise SkillSetupError(self.name, str(exc)) from exc
+                raise SkillInputError(self.name, exc) from exc
         shared = robot.perception
         params = shared.params
         self._perception = shared.with_params(

@@ -50,7 +50,7 @@ from skills.approach import (
     width_across_fingers,
 )
 from skills.context import RobotHandles
-from skills.errors import SkillSetupError
+from skills.errors import SkillInputError, SkillSetupError
 from skills.failure import Failure, FailureReason
 from skills.keys import FAILURE, GRASP_PLAN, TARGET_POSE
 from skills.sequenced import SequencedSkill
@@ -206,6 +206,10 @@ class PlanGraspParams:
             self.back_steps_m
         ) != sorted(set(self.back_steps_m)):
             raise ValueError("back_steps_m must rise, each in (0, 0.5]")
+        if not (
+            0.0 <= self.min_pinch_m <= 0.05 and 0.0 <= self.closing_squeeze_m <= 0.05
+        ):
+            raise ValueError("min_pinch_m and closing_squeeze_m must be in [0, 0.05]")
         if min(self.samples, self.insert_samples) < 2:
             raise ValueError("samples and insert_samples must be at least 2")
 
@@ -367,7 +371,7 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         try:
             self._approaches = load_approaches(self.params.approaches)
         except InputError as exc:
-            raise SkillSetupError(self.name, str(exc)) from exc
+            raise SkillInputError(self.name, exc) from exc
         for spec in self._approaches:
             for name in spec.primitives.values():
                 try:

@@ -16,7 +16,7 @@ from types import MappingProxyType
 
 from common import SPEC_CONFIG
 from skills.context import RobotHandles
-from skills.errors import SkillSetupError
+from skills.errors import SkillInputError
 from skills.keys import GRASP_PLAN, TARGET_POSE
 from skills.plan_grasp import current_plan
 from skills.sequenced import SequencedSkill
@@ -72,7 +72,7 @@ class Pregrasp(SequencedSkill[PregraspParams]):
             try:
                 robot.hsr.configuration(name)
             except UnknownNameError as exc:
-                raise SkillSetupError(self.name, str(exc)) from exc
+                raise SkillInputError(self.name, exc) from exc
 
     def plan(self) -> Sequence[Step]:
         """The planned approach's pregrasp, else the target's surface class's."""

@@ -16,7 +16,7 @@ import numpy as np
 
 from common import SPEC_CONFIG
 from skills.context import RobotHandles
-from skills.errors import SkillSetupError
+from skills.errors import SkillInputError
 from skills.hand_motion import straight_move
 from skills.sequenced import SequencedSkill
 from skills.steps import GoalStep, Step
@@ -58,7 +58,7 @@ class Retreat(SequencedSkill[RetreatParams]):
         try:
             robot.hsr.configuration(self.params.configuration)
         except UnknownNameError as exc:
-            raise SkillSetupError(self.name, str(exc)) from exc
+            raise SkillInputError(self.name, exc) from exc
 
     def plan(self) -> Sequence[Step]:
         """The moves, each built from the robot's state when it starts."""

@@ -75,27 +75,37 @@ def mp4_path(text: str) -> Any:
 
 
 class _Progress:
-    """A progress bar over the trial's sim-time budget (a run observer)."""
+    """A progress bar over the trial's sim-time budget (a run observer).
+
+    The bar appears when the run starts, after the tree's nodes were set up: a
+    setup error (an unknown approach, a malformed file) is then the only line on
+    stderr.
+    """
 
     def __init__(self, budget_s: float, *, enabled: bool) -> None:
+        self._budget_s = budget_s
+        self._enabled = enabled
+        self._bar: Any = None
+        self._start = 0.0
+
+    def on_start(self, start: RunStart) -> None:
         from tqdm import tqdm
 
+        self._start = start.sim_time_s
         self._bar = tqdm(
-            total=round(budget_s, 1),
+            total=round(self._budget_s, 1),
             unit="sim s",
             desc="trial",
-            disable=not enabled,
+            disable=not self._enabled,
             file=sys.stderr,
             dynamic_ncols=True,
             mininterval=1.0,  # at most a line a second where stderr is a file
             bar_format="{desc}: {n:.1f} / {total:.0f} sim s {bar} {postfix}",
         )
-        self._start = 0.0
-
-    def on_start(self, start: RunStart) -> None:
-        self._start = start.sim_time_s
 
     def on_tick(self, record: TickRecord) -> None:
+        if self._bar is None:
+            return
         if record.tip is not None:
             self._bar.set_postfix_str(record.tip.rsplit("/", 1)[-1], refresh=False)
         now = round(record.sim_time_s - self._start, 1)
@@ -103,7 +113,8 @@ class _Progress:
 
     def on_finish(self, result: RunResult) -> None:
         del result
-        self._bar.close()
+        if self._bar is not None:
+            self._bar.close()
 
 
 def run_and_report(

@@ -798,6 +798,31 @@ CASES: list[Case] = [
         at="t.yaml:2",
         task="{dir}/t.yaml",
     ),
+    run_case(
+        "run-approach-unknown",
+        (),
+        ("unknown approach 'sidewayz'", "sideways_wall"),
+        files={
+            "t.yaml": "name: t\nroot:\n  sequence: s\n  memory: true\n  children:\n"
+            "    - skill: detect\n    - skill: plan_grasp\n"
+            "      params: {approaches: [sidewayz]}\n"
+        },
+        task="{dir}/t.yaml",
+    ),
+    run_case(
+        "run-approach-file-bad",
+        (),
+        ("max_depth_m", "less than or equal to 0.2"),
+        files={
+            "t.yaml": "name: t\nroot:\n  sequence: s\n  memory: true\n  children:\n"
+            "    - skill: detect\n    - skill: plan_grasp\n"
+            "      params: {approaches: ['{dir}/deep.yaml']}\n",
+            "deep.yaml": "name: deep\norientation: sideways\n"
+            "primitives: {any: grasp_dining}\nmax_depth_m: 0.5\n",
+        },
+        at="deep.yaml:4",
+        task="{dir}/t.yaml",
+    ),
     Case(
         "run-missing-scene-flag",
         ("run", str(CONFIGS / TASK), "--object", "mug"),

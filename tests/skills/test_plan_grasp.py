@@ -130,6 +130,11 @@ def test_plan_grasp_params_validate() -> None:
             PlanGraspParams(raise_steps_m=bad)
     with pytest.raises(ValueError, match="raise_grasp_m"):
         PlanGraspParams(raise_grasp_m=-0.01)
+    for bad_pinch in ({"min_pinch_m": -0.001}, {"closing_squeeze_m": 0.06}):
+        with pytest.raises(ValueError, match="min_pinch_m and closing_squeeze_m"):
+            PlanGraspParams(**bad_pinch)  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="back_steps_m must rise"):
+        PlanGraspParams(back_steps_m=(0.1, 0.05))
 
 
 def test_the_flat_sponge_is_planned_as_a_pinch_from_above(tmp_path: Path) -> None:
