@@ -6,8 +6,9 @@ picked up, is set down with its bottom on the surface. Before writing it, the
 skill checks in the RGB-D frame the object was detected in that the object's
 footprint moved to the place point lies on free surface: every point seen there
 is on the supporting plane (not beyond the table's edge, where the floor is seen,
-and not on another object). The object's own footprint at the pick-up point is
-left out of the check: it will have been taken away.
+and not on another object). What was seen on the object's own footprint at the
+pick-up point counts as free: it will have been taken away (so the object can be
+put back where it was).
 """
 
 from __future__ import annotations
@@ -105,9 +106,10 @@ def footprint_problem(
     cloud = point_cloud(frame, stride=_CHECK_STRIDE)
     points = cloud.points_world[cloud.valid]
     xy = points[:, :2]
-    on = _in_footprint(xy, footprint, params.margin_m) & ~_in_footprint(
-        xy, picked, params.margin_m
-    )
+    on = _in_footprint(xy, footprint, params.margin_m)
+    # What was seen on the picked object's own footprint was the object, which
+    # will have been taken away: that part of the place is free surface.
+    taken = on & _in_footprint(xy, picked, params.margin_m)
     seen = int(np.count_nonzero(on))
     if seen < params.min_points:
         return (
@@ -115,7 +117,8 @@ def footprint_problem(
             "it is out of view or hidden"
         )
     height = plane.signed_distance(points[on])
-    free = float(np.mean(np.abs(height) <= params.surface_tolerance_m))
+    free_points = (np.abs(height) <= params.surface_tolerance_m) | taken[on]
+    free = float(np.mean(free_points))
     if free < params.min_free_fraction:
         below = float(np.mean(height < -params.surface_tolerance_m))
         what = "below the surface (off its edge)" if below > 0.5 else "off the surface"

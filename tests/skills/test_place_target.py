@@ -220,3 +220,17 @@ def test_params_from_yaml(tmp_path: Path) -> None:
         line=PARAMS_LINE + 1,  # the line of the key the check names
         mentions="min_free_fraction",
     )
+
+
+def test_putting_it_back_where_it_was_is_free(rig: Rig) -> None:
+    # The place is the pick-up point itself (a put-down recovery's choice): what
+    # was seen there was the object, which will have been taken away.
+    driver, picked = _detected(rig)
+    skill = PlaceTarget(params=PlaceTargetParams(offset_m=(0.0, 0.0)))
+    driver.setup(skill)
+    assert driver.tick(skill) == Status.SUCCESS, skill.feedback_message
+    placed = _written()
+    assert placed is not None
+    np.testing.assert_allclose(
+        placed.position_world, picked.position_world, atol=EXACT_M
+    )
