@@ -191,7 +191,8 @@ class Detect(Skill[DetectParams]):
 
         Turned down and aside the head is in the way of the arm's moves, which
         are planned for the sweep's tilt: it goes back there, and the skill
-        succeeds once it has settled (the detection is the centred one).
+        succeeds once it has settled, with ``result`` (the centred look's
+        detection, or the cut-off one when the centred look lost the object).
         """
         if self._cut is None:
             return self._found(result, frame)
