@@ -26,9 +26,9 @@ from skills.failure import FailureReason
 from skills.keys import TARGET_POSE
 from skills.skill import Skill
 from skills.target import Target
-from world.perception import CentroidCorrection, Detection, head_angles_to_look_at
+from world.perception import CentroidCorrection, Detection, look_at
 from world.perception.edge import near_edge_distance_m
-from world.robot.names import BASE_JOINTS, HEAD_JOINTS
+from world.robot.names import HEAD_JOINTS
 from world.robot.readings import RGBDFrame
 
 __all__ = ("Detect", "DetectParams")
@@ -230,16 +230,7 @@ class Detect(Skill[DetectParams]):
 
     def _centre_on(self, seen: Detection) -> None:
         """Turn the head so the centre of what was seen is on the optical axis."""
-        hsr = self._robot.hsr
-        pose = hsr.base_pose()
-        positions = dict(hsr.joint_state().positions)
-        positions.update(
-            dict(zip(BASE_JOINTS, (pose.x_m, pose.y_m, pose.yaw_rad), strict=True))
-        )
-        angles = head_angles_to_look_at(
-            self._robot.kinematics, positions, seen.box.center_world
-        )
-        hsr.command_head(angles.pan_rad, angles.tilt_rad)
+        look_at(self._robot.hsr, self._robot.kinematics, seen.box.center_world)
         self._since_s = self.context.clock.now()
         self.feedback_message = (
             f"cut off at the {', '.join(seen.cut_off)}: looking again, centred"
