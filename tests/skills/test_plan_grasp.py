@@ -20,6 +20,28 @@ def _trial(scene: str, obj: str, seed: int) -> TrialRecord:
     return run_trial(TrialRequest(task=TASK, scene=scene, object=obj, seed=seed))
 
 
+def _plan_only(
+    folder: Path, scene: str, obj: str, seed: int, *planners: str
+) -> TrialRecord:
+    """Run a tree that only detects, aligns and plans.
+
+    Each of ``planners`` adds a ``plan_grasp`` child; it is the YAML of the lines
+    after ``- skill: plan_grasp`` (``""`` for none). A new file per call.
+    """
+    children = "".join(f"    - skill: plan_grasp\n{extra}" for extra in planners)
+    tree = folder / f"plan_{scene}_{obj}_{seed}_{len(list(folder.iterdir()))}.yaml"
+    tree.write_text(
+        "name: plan_only\n"
+        "root:\n"
+        "  sequence: s\n"
+        "  memory: true\n"
+        "  children:\n"
+        "    - skill: detect\n"
+        "    - skill: align\n" + children
+    )
+    return run_trial(TrialRequest(task=tree, scene=scene, object=obj, seed=seed))
+
+
 def test_the_planned_sideways_approach_grasps_the_cup_on_the_coffee_table(
     tmp_path: Path,
 ) -> None:
@@ -60,22 +82,13 @@ def test_planning_again_prefers_an_approach_not_yet_tried(tmp_path: Path) -> Non
     # On the coffee table the noodle box can be taken sideways and from above;
     # the first plan takes sideways (the preferred approach), a second plan with
     # prefer_untried (as the recoveries plan) takes top-down.
-    tree = tmp_path / "plan_twice.yaml"
-    tree.write_text(
-        "name: plan_twice\n"
-        "root:\n"
-        "  sequence: s\n"
-        "  memory: true\n"
-        "  children:\n"
-        "    - skill: detect\n"
-        "    - skill: align\n"
-        "    - skill: plan_grasp\n"
-        "    - skill: plan_grasp\n"
-        "      name: plan_again\n"
-        "      params: {prefer_untried: true}\n"
-    )
-    record = run_trial(
-        TrialRequest(task=tree, scene="coffee_table", object="noodle_box", seed=101)
+    record = _plan_only(
+        tmp_path,
+        "coffee_table",
+        "noodle_box",
+        101,
+        "",
+        "      name: plan_again\n      params: {prefer_untried: true}\n",
     )
     assert record.succeeded, record.failure  # the tree only plans
     plan = record.grasp_plan
@@ -91,20 +104,9 @@ def test_a_forearm_over_the_table_is_cleared_by_grasping_higher(tmp_path: Path) 
     # the reach over the table top: planned at the box centre, the sweep predicts
     # it meeting the table; raising the grasp on the mug clears it.
     def plan_only(raise_steps: str) -> TrialRecord:
-        tree = tmp_path / f"plan_{len(raise_steps)}.yaml"
-        tree.write_text(
-            "name: plan_only\n"
-            "root:\n"
-            "  sequence: s\n"
-            "  memory: true\n"
-            "  children:\n"
-            "    - skill: detect\n"
-            "    - skill: align\n"
-            "    - skill: plan_grasp\n"
-            f"      params: {{approaches: [sideways], raise_steps_m: {raise_steps}}}\n"
-        )
-        return run_trial(
-            TrialRequest(task=tree, scene="dining_table", object="mug", seed=110)
+        params = f"{{approaches: [sideways], raise_steps_m: {raise_steps}}}"
+        return _plan_only(
+            tmp_path, "dining_table", "mug", 110, f"      params: {params}\n"
         )
 
     level = plan_only("[]")
@@ -141,20 +143,7 @@ def test_the_flat_sponge_is_planned_as_a_pinch_from_above(tmp_path: Path) -> Non
     # On the coffee table the closing fingers, which swing down as they close,
     # would meet the table at the sponge's top-face grasp point: the grasp is
     # raised until they clear it, their tips still below the sponge's top.
-    tree = tmp_path / "plan_sponge.yaml"
-    tree.write_text(
-        "name: plan_sponge\n"
-        "root:\n"
-        "  sequence: s\n"
-        "  memory: true\n"
-        "  children:\n"
-        "    - skill: detect\n"
-        "    - skill: align\n"
-        "    - skill: plan_grasp\n"
-    )
-    record = run_trial(
-        TrialRequest(task=tree, scene="coffee_table", object="sponge", seed=101)
-    )
+    record = _plan_only(tmp_path, "coffee_table", "sponge", 101, "")
     assert record.succeeded, record.failure
     plan = record.grasp_plan
     assert plan is not None and plan["approach"] == "top_down"

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
@@ -68,7 +70,7 @@ def test_the_compiled_step_computes_what_the_numpy_step_computed(kind: str) -> N
     damped = capped = 0
     for _ in range(300):
         case = _case(rng, kind)
-        got = follow_arithmetic(
+        step: tuple[Any, ...] = (
             case["jac"],
             case["executed"],
             case["planned_frame"],
@@ -83,25 +85,9 @@ def test_the_compiled_step_computes_what_the_numpy_step_computed(kind: str) -> N
             UPPER,
             VMAX,
             GAINS,
-            *solver.kernel_arguments,
         )
-        want = follow_arithmetic_reference(
-            case["jac"],
-            case["executed"],
-            case["planned_frame"],
-            case["velocity_frame"],
-            case["T_world_frame"],
-            case["R_desired"],
-            case["R_current"],
-            case["yaw"],
-            case["use_base"],
-            case["q_arm"],
-            LOWER,
-            UPPER,
-            VMAX,
-            GAINS,
-            solver,
-        )
+        got = follow_arithmetic(*step, *solver.kernel_arguments)
+        want = follow_arithmetic_reference(*step, solver)
         for g, w in zip(got, want, strict=True):
             np.testing.assert_allclose(g, w, rtol=RTOL, atol=ATOL)
         damped += solver.solve(case["jac"], np.ones(6)).damping > 0.0
