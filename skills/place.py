@@ -48,10 +48,10 @@ from world import RGBDFrame
 from world.perception import (
     NotDetected,
     Segmentation,
-    head_angles_to_look_at,
+    look_at,
     point_cloud,
 )
-from world.robot.names import BASE_JOINTS, HEAD_JOINTS
+from world.robot.names import HEAD_JOINTS
 from world.wholebody.goals import FollowMotionGoal
 
 __all__ = ("Place", "PlaceParams", "crop_to_place", "standing_problem")
@@ -331,13 +331,7 @@ class Place(SequencedSkill[PlaceParams]):
             )
 
         def look() -> None:
-            pose = hsr.base_pose()
-            positions = dict(hsr.joint_state().positions)
-            positions.update(
-                dict(zip(BASE_JOINTS, (pose.x_m, pose.y_m, pose.yaw_rad), strict=True))
-            )
-            angles = head_angles_to_look_at(robot.kinematics, positions, place_point)
-            hsr.command_head(angles.pan_rad, angles.tilt_rad)
+            look_at(hsr, robot.kinematics, place_point)
 
         def head_still() -> bool:
             speeds = hsr.joint_velocities(HEAD_JOINTS)
