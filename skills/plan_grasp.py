@@ -162,6 +162,11 @@ class PlanGraspParams:
         closing_squeeze_m: the closing check puts the fingers this much narrower
             than the object seen: a soft object gives under the grip, and the
             fingers swing further forward as they close further [m].
+        closing_clearance_m: the closing fingertips end at least this far above
+            the perceived table; the grasp is raised until they do. Lower than
+            ``table_margin_m``: the pads of a flat object's grasp must reach down
+            its side (the sponge, 14 mm high, slid between pads 5 mm up and
+            held between pads 1 mm up) [m].
         prefer_untried: rank feasible approaches not yet chosen in this run
             (the previous plan on the blackboard lists them) before those
             already tried: a recovery grasps "with the next approach", and falls
@@ -190,6 +195,7 @@ class PlanGraspParams:
     back_steps_m: tuple[float, ...] = (0.05, 0.10)
     min_pinch_m: float = 0.008
     closing_squeeze_m: float = 0.01
+    closing_clearance_m: float = 0.001
     prefer_untried: bool = False
 
     def __post_init__(self) -> None:
@@ -207,9 +213,14 @@ class PlanGraspParams:
         ) != sorted(set(self.back_steps_m)):
             raise ValueError("back_steps_m must rise, each in (0, 0.5]")
         if not (
-            0.0 <= self.min_pinch_m <= 0.05 and 0.0 <= self.closing_squeeze_m <= 0.05
+            0.0 <= self.min_pinch_m <= 0.05
+            and 0.0 <= self.closing_squeeze_m <= 0.05
+            and 0.0 <= self.closing_clearance_m <= 0.05
         ):
-            raise ValueError("min_pinch_m and closing_squeeze_m must be in [0, 0.05]")
+            raise ValueError(
+                "min_pinch_m, closing_squeeze_m and closing_clearance_m must be in "
+                "[0, 0.05]"
+            )
         if min(self.samples, self.insert_samples) < 2:
             raise ValueError("samples and insert_samples must be at least 2")
 
@@ -717,12 +728,16 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
             c.distance_m
             for c in self._collision.clearances(closed, table_only, skip=fingers)
         )
-        if tips < p.table_margin_m:
-            rise = p.table_margin_m - tips + 0.002
+        # The reach check leaves the hand up to tolerance_m off the grasp point;
+        # the hand goes to the point itself, so the tips are measured from there.
+        hand_z = kin.frame_pose(GRASP_SITE, kin.configuration(closed))[2, 3]
+        tips -= float(hand_z - grasp[2])
+        if tips < p.closing_clearance_m:
+            rise = p.closing_clearance_m - tips
             top = detection.table_height_m + float(detection.box.size_m[2])
-            # Raised, the fingertips are table_margin_m (+2 mm) above the table:
+            # Raised, the fingertips are closing_clearance_m above the table:
             # their pads must still reach min_pinch_m down the object's side.
-            tips_height = detection.table_height_m + p.table_margin_m + 0.002
+            tips_height = detection.table_height_m + p.closing_clearance_m
             if tips_height > top - p.min_pinch_m:
                 return fail(
                     FailureReason.PREDICTED_COLLISION,

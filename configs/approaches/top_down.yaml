@@ -26,6 +26,7 @@ offset_m: 0.05
 insert: vertical
 grasp_point: top_face
 depth_m: 0.02
-# The fingertips reach 8 mm past the grasp point: this keeps them 5 mm off the table.
+# The grasp point's lowest; plan_grasp raises it until the closing fingertips are
+# 1 mm above the seen table (they swing down as they close).
 min_height_above_table_m: 0.013
 wrist_yaw: box_yaw

@@ -132,8 +132,14 @@ def test_plan_grasp_params_validate() -> None:
             PlanGraspParams(raise_steps_m=bad)
     with pytest.raises(ValueError, match="raise_grasp_m"):
         PlanGraspParams(raise_grasp_m=-0.01)
-    for bad_pinch in ({"min_pinch_m": -0.001}, {"closing_squeeze_m": 0.06}):
-        with pytest.raises(ValueError, match="min_pinch_m and closing_squeeze_m"):
+    for bad_pinch in (
+        {"min_pinch_m": -0.001},
+        {"closing_squeeze_m": 0.06},
+        {"closing_clearance_m": -0.001},
+    ):
+        with pytest.raises(
+            ValueError, match="min_pinch_m, closing_squeeze_m and closing_clearance_m"
+        ):
             PlanGraspParams(**bad_pinch)  # type: ignore[arg-type]
     with pytest.raises(ValueError, match="back_steps_m must rise"):
         PlanGraspParams(back_steps_m=(0.1, 0.05))
@@ -156,6 +162,25 @@ def test_the_flat_sponge_is_planned_as_a_pinch_from_above(tmp_path: Path) -> Non
     assert above[2] - grasp[2] == pytest.approx(0.05, abs=1e-3)
 
 
+def test_the_pinch_is_planned_from_the_hand_at_the_grasp_point(tmp_path: Path) -> None:
+    # The closing check measures the fingertips with the hand where the reach
+    # check left it, up to 1 cm off the grasp point: on the coffee table 4 mm
+    # above it, on the dining table at it, so the same pinch was planned 4.7 mm
+    # higher above the dining table (its pads 5 mm up the sponge's 14 mm side,
+    # which slid out between them). Measured from the grasp point itself, the
+    # grasp stands the same height above the seen table on both.
+    heights = {}
+    for scene in ("coffee_table", "dining_table"):
+        record = _plan_only(tmp_path, scene, "sponge", 101, "")
+        assert record.succeeded, record.failure
+        plan = record.grasp_plan
+        assert plan is not None and plan["approach"] == "top_down"
+        heights[scene] = (
+            plan["grasp_point_world"][2] - record.detections[-1].table_height_m
+        )
+    assert heights["coffee_table"] == pytest.approx(heights["dining_table"], abs=0.0015)
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize(
     ("approach", "scene", "obj", "seed"),
@@ -164,7 +189,7 @@ def test_the_flat_sponge_is_planned_as_a_pinch_from_above(tmp_path: Path) -> Non
         ("sideways", "coffee_table", "noodle_box", 101),
         ("sideways_wall", "dining_table", "bowl", 101),
         ("sideways_wall", "coffee_table", "bowl", 101),
-        ("top_down", "dining_table", "sponge", 102),
+        ("top_down", "dining_table", "sponge", 101),
         ("top_down", "coffee_table", "sponge", 101),
     ],
 )
