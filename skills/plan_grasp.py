@@ -174,7 +174,12 @@ class PlanGraspParams:
     """
 
     __pydantic_config__ = SPEC_CONFIG
-    approaches: tuple[str, ...] = ("sideways", "sideways_wall", "top_down", "rim")
+    approaches: tuple[str, ...] = (
+        "sideways",
+        "sideways_wall",
+        "angled",
+        "top_down",
+    )
     approach_speed_mps: float = 0.06
     min_approach_s: float = 2.5
     samples: int = 20

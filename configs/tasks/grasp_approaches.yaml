@@ -1,8 +1,8 @@
 # Pick-up with the grasp approach chosen by context (issue #15): after alignment,
-# plan_grasp plans every approach of configs/approaches/ that applies to what was
-# seen (sideways, top-down, rim), checks each with the whole-body kinematics and the
-# sweep of the robot's collision geoms against the perceived table and object, and
-# picks the first feasible one; pregrasp and grasp then follow its plan. A
+# plan_grasp plans each listed approach of configs/approaches/ that applies to what
+# was seen (sideways, its near-wall variant, angled, top-down), checks each with the
+# whole-body kinematics and the sweep of the robot's collision geoms against the
+# perceived table and object, and picks the first feasible one; pregrasp and grasp then follow its plan. A
 # predicted failure ends the trial before anything moves (no recovery here).
 #
 #   lucy run configs/tasks/grasp_approaches.yaml --scene dining_table --object sponge --seed 101
@@ -25,7 +25,7 @@ root:
     - skill: align
     - skill: plan_grasp
       params:
-        approaches: [sideways, sideways_wall, top_down, rim]   # in order of preference
+        approaches: [sideways, sideways_wall, angled, top_down]   # in order of preference
         enforce: "{enforce}"
     - skill: pregrasp
     - skill: grasp

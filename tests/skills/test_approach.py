@@ -60,7 +60,7 @@ def _seen(size: tuple[float, float, float], yaw: float = 0.0) -> Detection:
 
 def test_the_shipped_approaches_load_and_cover_three_orientations() -> None:
     names = available_approaches()
-    assert {"sideways", "top_down", "rim"} <= set(names)
+    assert {"sideways", "sideways_wall", "top_down", "angled", "rim"} <= set(names)
     specs = load_approaches()
     assert [s.name for s in specs] == list(names)
     assert {s.orientation for s in specs} == set(Orientation)

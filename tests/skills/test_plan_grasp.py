@@ -16,8 +16,22 @@ TASK = (
 )
 
 
-def _trial(scene: str, obj: str, seed: int) -> TrialRecord:
-    return run_trial(TrialRequest(task=TASK, scene=scene, object=obj, seed=seed))
+#: ``plan_grasp`` params of a planner that plans the top-down approach alone.
+TOP_DOWN_ONLY = "      params: {approaches: [top_down]}\n"
+
+
+def _trial(scene: str, obj: str, seed: int, task: Path = TASK) -> TrialRecord:
+    return run_trial(TrialRequest(task=task, scene=scene, object=obj, seed=seed))
+
+
+def _only(folder: Path, approach: str) -> Path:
+    """grasp_approaches.yaml with ``approach`` the only one planned."""
+    text = TASK.read_text()
+    listed = "approaches: [sideways, sideways_wall, angled, top_down]"
+    assert listed in text
+    tree = folder / f"grasp_{approach}.yaml"
+    tree.write_text(text.replace(listed, f"approaches: [{approach}]"))
+    return tree
 
 
 def _plan_only(
@@ -81,7 +95,7 @@ def test_a_predicted_failure_ends_the_pick_up_before_the_arm_moves() -> None:
 def test_planning_again_prefers_an_approach_not_yet_tried(tmp_path: Path) -> None:
     # On the coffee table the noodle box can be taken sideways and from above;
     # the first plan takes sideways (the preferred approach), a second plan with
-    # prefer_untried (as the recoveries plan) takes top-down.
+    # prefer_untried (as the recoveries plan) the next feasible one in order.
     record = _plan_only(
         tmp_path,
         "coffee_table",
@@ -96,7 +110,11 @@ def test_planning_again_prefers_an_approach_not_yet_tried(tmp_path: Path) -> Non
     feasible = [p["approach"] for p in plan["ranking"] if p["feasible"]]
     assert {"sideways", "top_down"} <= set(feasible)
     assert plan["tried"] == ["sideways"]
-    assert plan["approach"] == "top_down"
+    from skills.plan_grasp import PlanGraspParams
+
+    order = PlanGraspParams().approaches
+    untried = [a for a in order if a in feasible and a != "sideways"]
+    assert plan["approach"] == untried[0]
 
 
 def test_a_forearm_over_the_table_is_cleared_by_grasping_higher(tmp_path: Path) -> None:
@@ -149,7 +167,7 @@ def test_the_flat_sponge_is_planned_as_a_pinch_from_above(tmp_path: Path) -> Non
     # On the coffee table the closing fingers, which swing down as they close,
     # would meet the table at the sponge's top-face grasp point: the grasp is
     # raised until they clear it, their tips still below the sponge's top.
-    record = _plan_only(tmp_path, "coffee_table", "sponge", 101, "")
+    record = _plan_only(tmp_path, "coffee_table", "sponge", 101, TOP_DOWN_ONLY)
     assert record.succeeded, record.failure
     plan = record.grasp_plan
     assert plan is not None and plan["approach"] == "top_down"
@@ -171,7 +189,7 @@ def test_the_pinch_is_planned_from_the_hand_at_the_grasp_point(tmp_path: Path) -
     # grasp stands the same height above the seen table on both.
     heights = {}
     for scene in ("coffee_table", "dining_table"):
-        record = _plan_only(tmp_path, scene, "sponge", 101, "")
+        record = _plan_only(tmp_path, scene, "sponge", 101, TOP_DOWN_ONLY)
         assert record.succeeded, record.failure
         plan = record.grasp_plan
         assert plan is not None and plan["approach"] == "top_down"
@@ -189,14 +207,18 @@ def test_the_pinch_is_planned_from_the_hand_at_the_grasp_point(tmp_path: Path) -
         ("sideways", "coffee_table", "noodle_box", 101),
         ("sideways_wall", "dining_table", "bowl", 101),
         ("sideways_wall", "coffee_table", "bowl", 101),
+        ("angled", "dining_table", "sponge", 109),
+        ("angled", "coffee_table", "sponge", 101),
         ("top_down", "dining_table", "sponge", 101),
         ("top_down", "coffee_table", "sponge", 101),
     ],
 )
 def test_each_approach_grasps_its_representative_object_on_both_tables(
-    approach: str, scene: str, obj: str, seed: int
+    approach: str, scene: str, obj: str, seed: int, tmp_path: Path
 ) -> None:
-    record = _trial(scene, obj, seed)
+    # The trees' approaches: sideways, sideways_wall, angled, top_down; each
+    # planned alone here (top_down is the fallback after angled in the trees).
+    record = _trial(scene, obj, seed, _only(tmp_path, approach))
     assert record.status == "success", record.failure
     assert record.referee.success, record.referee
     plan = record.grasp_plan
