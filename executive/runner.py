@@ -11,7 +11,7 @@ wall clock except to report how long the run took.
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Annotated, Any, Protocol
 
@@ -405,7 +405,9 @@ class Runner:
             observer.on_finish(result)
         return result
 
-    def hold(self, duration_s: float) -> None:
+    def hold(
+        self, duration_s: float, each_period: Callable[[], None] | None = None
+    ) -> None:
         """After :meth:`run`, let the simulation run on without ticking the tree.
 
         The trial's hold check ("the object stays in the gripper") runs here, so
@@ -414,6 +416,7 @@ class Runner:
 
         Args:
             duration_s: sim time to run on [s]; a whole number of physics steps.
+            each_period: called after each period (the robot's grip watch).
 
         Raises:
             RunnerError: the run has not happened yet, or the duration is negative.
@@ -431,6 +434,8 @@ class Runner:
             self._sim.advance(step_s)
             if abs(self._sim.time_s - expected_s) > _LOCKSTEP_TOL_S:
                 raise LockstepError(expected_s, self._sim.time_s)
+            if each_period is not None:
+                each_period()
 
     def _budget_failure(self, record: TickRecord, now_s: float) -> Failure:
         running = record.tip if record.tip is not None else node_path(self._root)

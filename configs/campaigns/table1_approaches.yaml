@@ -1,9 +1,10 @@
 # Table 1 with the grasp approach chosen by context (issue #15): the same objects,
 # surfaces and seeds as table1_lucy.yaml (Lucy's baseline, not the paper's policy),
 # run with configs/tasks/grasp_approaches.yaml: after alignment plan_grasp plans the
-# sideways, top-down and rim approaches that apply to what was seen, checks each
-# before moving (kinematics along the path, the sweep of the robot's collision geoms
-# against the perceived table and object) and runs the first feasible one; a
+# sideways, sideways_wall, angled and top-down approaches that apply to what was
+# seen, checks each before moving (kinematics along the path, the sweep of the
+# robot's collision geoms against the perceived table and object) and runs the
+# first feasible one; a
 # predicted failure ends the trial before the arm moves. No recovery.
 #
 # How it differs from the paper: as table1_lucy.yaml (docs/campaigns.md), plus the

@@ -2,7 +2,9 @@
 
 :func:`run_trial` resets the rig to the request's seed, builds the tree, ticks it in
 lockstep with the simulation (:class:`executive.runner.Runner`), lets the sim run on
-for the referee's hold check (through the same runner), has the referee judge the
+for the referee's hold check (through the same runner; a tree that ended holding
+an object goes on watching its grip then, :mod:`executive.trial.grip_watch`, and a
+drop it senses is the trial's failure), has the referee judge the
 outcome (:class:`executive.trial.judge.TrialJudge`) and returns the typed
 :class:`executive.trial.record.TrialRecord`; with ``request.rrd`` set it also writes
 a Rerun recording of the whole run.
@@ -27,7 +29,9 @@ from executive.trees.builder import build_tree
 from executive.trees.loader import load_tree
 from executive.trees.registry import default_registry
 from executive.trees.spec import TreeSpec
+from executive.trees.success import Held
 from executive.trial.faults import fault_observers, faulty_placement, faulty_robot
+from executive.trial.grip_watch import GripWatch
 from executive.trial.judge import JudgeParams, TrialJudge
 from executive.trial.record import PlacementRecord, TrialRecord
 from executive.trial.request import TrialRequest
@@ -138,9 +142,20 @@ def run_trial(
             observers=watchers,
         )
         result = runner.run()
-        runner.hold(judge.hold_s)
+        # Holding an object, the robot goes on sensing its grip while it keeps
+        # still for the referee: a drop then is the slip it reports.
+        watch = (
+            GripWatch(robot.hsr)
+            if result.succeeded and isinstance(spec.success, Held)
+            else None
+        )
+        runner.hold(judge.hold_s, None if watch is None else watch.check)
+        dropped = None if watch is None else watch.failure
         verdict = judge.verdict(spec.success)
         if recording is not None:
+            if dropped is not None:
+                recording.set_time(dropped.sim_time_s)
+                recording.text("events/robot", dropped.message, level="WARN")
             recording.set_time(sim.time_s)
             recording.text(
                 "events/referee",
@@ -161,9 +176,13 @@ def run_trial(
         scene=request.scene,
         object=request.object,
         seed=request.seed,
-        status="success" if result.succeeded else "failure",
-        failure=result.failure,
-        failures_seen=result.failures_seen,
+        status="success" if result.succeeded and dropped is None else "failure",
+        failure=result.failure if dropped is None else dropped,
+        failures_seen=(
+            result.failures_seen
+            if dropped is None
+            else (*result.failures_seen, dropped)
+        ),
         recoveries=result.recoveries,
         referee=verdict,
         sim_time_s=round(result.sim_time_s, 3),
