@@ -40,20 +40,31 @@ class GripWatch:
 
     Attributes:
         failure: the first failed check, or ``None`` while the grip holds.
+        holding: whether the gripper held something when the watch began (the
+            tree ended); a tree that ended with nothing in the hand (one that only
+            plans) is not watched.
     """
 
     hsr: HSR
     params: ObjectHeldParams = field(default_factory=ObjectHeldParams)
     failure: Failure | None = None
+    holding: bool = field(init=False)
+
+    def __post_init__(self) -> None:
+        """Note whether there is a grip to watch."""
+        self.holding = self._problem() is None
+
+    def _problem(self) -> str | None:
+        p = self.params
+        return grip_problem(
+            self.hsr, min_width_m=p.min_width_m, min_contact_N=p.min_contact_N
+        )
 
     def check(self) -> None:
         """Check the grip now (call once per control period of the hold)."""
-        if self.failure is not None:
+        if self.failure is not None or not self.holding:
             return
-        p = self.params
-        problem = grip_problem(
-            self.hsr, min_width_m=p.min_width_m, min_contact_N=p.min_contact_N
-        )
+        problem = self._problem()
         if problem is None:
             return
         self.failure = Failure(
