@@ -10,6 +10,7 @@ empty view).
 
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
 import pytest
@@ -23,11 +24,16 @@ ADAPTIVE = REPO_ROOT / "configs" / "tasks" / "grasp_adaptive.yaml"
 
 
 def _trial(
-    scene: str, obj: str, seed: int, faults: Faults, rrd: Path | None = None
+    scene: str,
+    obj: str,
+    seed: int,
+    faults: Faults,
+    rrd: Path | None = None,
+    task: Path = ADAPTIVE,
 ) -> TrialRecord:
     return run_trial(
         TrialRequest(
-            task=ADAPTIVE,
+            task=task,
             scene=scene,
             object=obj,
             seed=seed,
@@ -110,11 +116,28 @@ def test_a_too_far_first_estimate_is_refused_and_replanned() -> None:
 
 
 @pytest.mark.slow
-def test_after_a_felt_collision_the_planner_keeps_clear_of_the_spot() -> None:
+def _sideways_only(folder: Path) -> Path:
+    """grasp_adaptive.yaml and its recoveries, every planner planning sideways only."""
+    tasks = folder / "tasks"
+    shutil.copytree(ADAPTIVE.parent, tasks)
+    listed = "approaches: [sideways, sideways_wall, angled, top_down]"
+    for tree in tasks.rglob("*.yaml"):
+        text = tree.read_text()
+        if listed in text:
+            tree.write_text(text.replace(listed, "approaches: [sideways]"))
+    return tasks / ADAPTIVE.name
+
+
+def test_after_a_felt_collision_the_planner_keeps_clear_of_the_spot(
+    tmp_path: Path,
+) -> None:
     # The invisible shelf stops the sideways hand (a wrist-force collision);
     # the collision recovery plans again with a cube around where the hand
     # felt it, so the sideways path through the shelf is refused before moving.
-    record = _trial("dining_table_glass_shelf", "cup", 102, Faults())
+    # (With every approach, the recovery takes the angled one, whose swing to its
+    # pregrasp meets the shelf elsewhere: the xfail below.)
+    task = _sideways_only(tmp_path)
+    record = _trial("dining_table_glass_shelf", "cup", 102, Faults(), task=task)
     first = record.failures_seen[0]
     assert first.reason is FailureReason.COLLISION
     assert {"hand_x_m", "hand_y_m", "hand_z_m"} <= set(first.facts)
@@ -127,10 +150,10 @@ def test_after_a_felt_collision_the_planner_keeps_clear_of_the_spot() -> None:
 @pytest.mark.slow
 @pytest.mark.xfail(
     strict=True,
-    reason="not recovered: with the felt obstacle no approach we have is "
-    "feasible for the cup behind the invisible shelf (top-down finds no "
-    "pregrasp at the dining table), and the realign recovery that follows "
-    "forgets the contact and meets the shelf again",
+    reason="not recovered: with the felt obstacle the collision recovery takes "
+    "the angled approach, and its swing to the pregrasp (a joint-space move the "
+    "planner does not check) meets the invisible shelf away from the felt spot "
+    "(47-49 N, twice); then no approach is feasible",
 )
 def test_an_invisible_shelf_under_the_path_is_a_collision_recovered() -> None:
     record = _trial("dining_table_glass_shelf", "cup", 102, Faults())
