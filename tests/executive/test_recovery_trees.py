@@ -29,6 +29,7 @@ def _trial(
     seed: int,
     faults: Faults,
     rrd: Path | None = None,
+    *,
     task: Path = ADAPTIVE,
 ) -> TrialRecord:
     return run_trial(
