@@ -117,6 +117,25 @@ def test_a_too_far_first_estimate_is_refused_and_replanned() -> None:
 
 
 @pytest.mark.slow
+@pytest.mark.slow
+def test_a_grip_that_re_seats_is_kept_not_dropped() -> None:
+    # The coffee table's mug (seed 101): as its handle leaves the palm the grip
+    # re-seats 18 mm narrower than it settled, a slip to object_held. The slip
+    # recovery first asks whether both fingers still press: they do, the mug
+    # stays steady 2 s more, and it is kept. (Before, the recovery withdrew and
+    # looked for the mug on the table while it was in the hand, and lost it.)
+    record = _trial("coffee_table", "mug", 101, Faults())
+    first = record.failures_seen[0]
+    assert first.reason is FailureReason.SLIP
+    assert "narrower than when the grip settled" in first.message
+    assert [(a.branch, a.outcome) for a in record.recoveries] == [
+        ("pick_up/regrasp_fallen", "helped")
+    ]
+    assert not any("pick_fallen" in f.node for f in record.failures_seen)
+    assert record.succeeded, record.failure
+    assert record.referee.success, record.referee
+
+
 def _sideways_only(folder: Path) -> Path:
     """grasp_adaptive.yaml and its recoveries, every planner planning sideways only."""
     tasks = folder / "tasks"
