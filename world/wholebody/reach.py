@@ -18,7 +18,6 @@ from numpy.typing import NDArray
 from world.robot.kinematics import HSRKinematics
 from world.robot.names import ARM_JOINTS, BASE_JOINTS, GRASP_SITE
 from world.rotations import rotation_error
-from world.wholebody._reach_kernel import reach_step
 from world.wholebody._vector import norm
 from world.wholebody.ik import DampingParams, WDLSSolver
 
@@ -138,71 +137,6 @@ class ReachCheck:
         use_base: bool,
         tolerance_m: float,
     ) -> ReachResult:
-        """One search from ``positions``; each step's arithmetic compiled."""
-        kin = self._kin
-        joints: Sequence[str] = (
-            (*BASE_JOINTS[:2], *ARM_JOINTS) if use_base else tuple(ARM_JOINTS)
-        )
-        values = kin.joint_vector(positions)
-        at_list = [kin.joint_names.index(name) for name in joints]
-        at = np.array(at_list, dtype=np.int64)
-        lower = np.full(len(joints), -np.inf)
-        upper = np.full(len(joints), np.inf)
-        for i, name in enumerate(joints):
-            limits = self._limits.get(name)
-            if limits is not None:
-                lower[i], upper[i] = limits
-        scale, sx, sq_inv, lambda_max2, epsilon = self._solver(joints).kernel_arguments
-        goal = np.asarray(goal_world, dtype=np.float64)
-        hold = orientation_world is not None
-        orientation = (
-            np.ascontiguousarray(orientation_world, dtype=np.float64)
-            if hold
-            else np.eye(3)
-        )
-        error = np.inf
-        for _ in range(self._iterations):
-            q = kin.configuration_vector(values)
-            T, jac = kin.pose_and_jacobian(GRASP_SITE, q, joints)
-            delta = goal - T[:3, 3]
-            error = norm(delta)
-            if error < 0.5 * tolerance_m:
-                break
-            reach_step(
-                values,
-                at,
-                lower,
-                upper,
-                np.ascontiguousarray(T[:3, :3]),
-                np.ascontiguousarray(jac),
-                delta,
-                orientation,
-                hold,
-                scale,
-                sx,
-                sq_inv,
-                lambda_max2,
-                epsilon,
-                _STEP,
-            )
-        return ReachResult(
-            reachable=error < tolerance_m,
-            error_m=error,
-            positions={
-                n: float(values[k]) for n, k in zip(joints, at_list, strict=True)
-            },
-        )
-
-    def search_reference(
-        self,
-        positions: Mapping[str, float],
-        goal_world: FloatArray,
-        *,
-        orientation_world: FloatArray | None,
-        use_base: bool,
-        tolerance_m: float,
-    ) -> ReachResult:
-        """:meth:`_search` in numpy, step by step: the compiled step's reference."""
         kin = self._kin
         joints: Sequence[str] = (
             (*BASE_JOINTS[:2], *ARM_JOINTS) if use_base else tuple(ARM_JOINTS)
