@@ -44,9 +44,10 @@ SLOW_CASES = (
         0,
         marks=pytest.mark.xfail(
             strict=True,
-            reason="the baseline grasp's insert stops on the wrist force (8 N) at the "
-            "cookies box; failing since at least b5848bd (found this session, cause "
-            "not traced; table1_approaches's box-centre grasp takes the cookies box)",
+            reason="the baseline grasp's insert pushes the cookies box: the wrist-force "
+            "safety stop of f8e04f7 (the sensing issue) trips at 8.1 N (limit 8.0 N); "
+            "it passed at 8dcf611, before that stop (table1_approaches's box-centre "
+            "grasp takes the cookies box)",
         ),
     ),
 )
