@@ -44,8 +44,9 @@ SLOW_CASES = (
         0,
         marks=pytest.mark.xfail(
             strict=True,
-            reason="the baseline grasp's insert pushes the cookies box: the wrist-force "
-            "safety stop of f8e04f7 (the sensing issue) trips at 8.1 N (limit 8.0 N); "
+            reason="the baseline grasp's insert pushes the cookies box: the "
+            "wrist-force safety stop of f8e04f7 (the sensing issue) trips at 8.1 N "
+            "(limit 8.0 N); "
             "it passed at 8dcf611, before that stop (table1_approaches's box-centre "
             "grasp takes the cookies box)",
         ),
