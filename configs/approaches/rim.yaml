@@ -1,5 +1,10 @@
 # Angled down by 45 degrees onto the near rim of an object wider than the
 # opening (a bowl): the fingers close on the rim's wall.
+#
+# Not in the shipped trees: it does not work end to end (docs/approaches.md,
+# "What is measured, and what is not done"): planned alone its insert leaves the
+# arm's reach, and as written the fingers close along the rim, not across its
+# wall. sideways_wall takes the bowl instead.
 name: rim
 description: >-
   Rim grasp: the hand tilted 45 degrees down closes on the near rim of an open
