@@ -2,8 +2,9 @@
 # plan_grasp plans each listed approach of configs/approaches/ that applies to what
 # was seen (sideways, its near-wall variant, angled, top-down), checks each with the
 # whole-body kinematics and the sweep of the robot's collision geoms against the
-# perceived table and object, and picks the first feasible one; pregrasp and grasp then follow its plan. A
-# predicted failure ends the trial before anything moves (no recovery here).
+# perceived table and object, and picks the first feasible one; pregrasp and grasp
+# then follow its plan. A predicted failure ends the trial before anything moves
+# (no recovery here).
 #
 #   lucy run configs/tasks/grasp_approaches.yaml --scene dining_table --object sponge --seed 101
 name: grasp_approaches

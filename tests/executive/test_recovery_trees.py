@@ -10,7 +10,6 @@ empty view).
 
 from __future__ import annotations
 
-import shutil
 from pathlib import Path
 
 import pytest
@@ -19,6 +18,7 @@ from common import REPO_ROOT
 from executive.recording.reader import RecordingReader
 from executive.trial import Faults, TrialRecord, TrialRequest, run_trial
 from skills import FailureReason
+from tests.executive.helpers import tasks_planning
 
 ADAPTIVE = REPO_ROOT / "configs" / "tasks" / "grasp_adaptive.yaml"
 
@@ -136,18 +136,6 @@ def test_a_grip_that_re_seats_is_kept_not_dropped() -> None:
     assert record.referee.success, record.referee
 
 
-def _sideways_only(folder: Path) -> Path:
-    """grasp_adaptive.yaml and its recoveries, every planner planning sideways only."""
-    tasks = folder / "tasks"
-    shutil.copytree(ADAPTIVE.parent, tasks)
-    listed = "approaches: [sideways, sideways_wall, angled, top_down]"
-    for tree in tasks.rglob("*.yaml"):
-        text = tree.read_text()
-        if listed in text:
-            tree.write_text(text.replace(listed, "approaches: [sideways]"))
-    return tasks / ADAPTIVE.name
-
-
 def test_after_a_felt_collision_the_planner_keeps_clear_of_the_spot(
     tmp_path: Path,
 ) -> None:
@@ -156,7 +144,8 @@ def test_after_a_felt_collision_the_planner_keeps_clear_of_the_spot(
     # felt it, so the sideways path through the shelf is refused before moving.
     # (With every approach, the recovery takes the angled one, whose swing to its
     # pregrasp meets the shelf elsewhere: the xfail below.)
-    task = _sideways_only(tmp_path)
+    # grasp_adaptive.yaml and its recoveries, every planner planning sideways only
+    task = tasks_planning(tmp_path, ["sideways"]) / ADAPTIVE.name
     record = _trial("dining_table_glass_shelf", "cup", 102, Faults(), task=task)
     first = record.failures_seen[0]
     assert first.reason is FailureReason.COLLISION

@@ -10,6 +10,7 @@ import pytest
 from executive.recording.reader import RecordingReader
 from executive.trial import TrialRequest, run_trial
 from executive.trial.record import TrialRecord
+from tests.executive.helpers import tasks_planning
 
 TASK = (
     Path(__file__).resolve().parents[2] / "configs" / "tasks" / "grasp_approaches.yaml"
@@ -26,11 +27,8 @@ def _trial(scene: str, obj: str, seed: int, task: Path = TASK) -> TrialRecord:
 
 def _only(folder: Path, approach: str) -> Path:
     """grasp_approaches.yaml with ``approach`` the only one planned."""
-    text = TASK.read_text()
-    listed = "approaches: [sideways, sideways_wall, angled, top_down]"
-    assert listed in text
-    tree = folder / f"grasp_{approach}.yaml"
-    tree.write_text(text.replace(listed, f"approaches: [{approach}]"))
+    tree = tasks_planning(folder, [approach]) / TASK.name
+    assert f"approaches: [{approach}]" in tree.read_text()
     return tree
 
 
