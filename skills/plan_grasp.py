@@ -58,8 +58,9 @@ from skills.skill import Skill
 from skills.steps import Step, StepStatus
 from skills.surface import target_surface
 from skills.target import Target
+from world.errors import UnknownNameError
 from world.perception import Detection
-from world.robot.collision import Obstacle, RobotCollision, box_obstacle
+from world.robot.collision import Clearance, Obstacle, RobotCollision, box_obstacle
 from world.robot.names import ARM_JOINTS, BASE_JOINTS, GRASP_SITE, GRIPPER_JOINT
 from world.rotations import rotation_error, rotation_z
 
@@ -167,6 +168,29 @@ class PlanGraspParams:
             ``table_margin_m``: the pads of a flat object's grasp must reach down
             its side (the sponge, 14 mm high, slid between pads 5 mm up and
             held between pads 1 mm up) [m].
+        high_via, low_via: the robot file's configuration the arm passes through
+            on its way to a high or low surface's pregrasp, or ``None``; the
+            default raises the lift first so the arm's swing down to a low
+            table passes above the objects (as ``pregrasp`` without a plan).
+        swing_step_rad: the swing to the pregrasp (the base driving with the
+            arm as it is, then the arm's joints on one profile, through the
+            via) is checked against the obstacles at every this much joint
+            motion [rad or m]; 0: not checked.
+        swing_margin_m: a robot geom closer than this to an obstacle on the
+            swing is a predicted collision [m]. Below ``table_margin_m``: the
+            swing is a joint move between two checked configurations, and the
+            dining table's sponge, seed 105, swings by its fingertips 2.7 mm
+            above the table top's edge and grasps.
+        swing_via: the robot file's configuration whose arm (its lift aside)
+            the swing passes through when the direct one meets an obstacle: the
+            arm upright and the hand ahead of it (``neutral``), from which the
+            lift rises without the fingers meeting the head, as they do in the
+            ``go`` pose's (the collision check knows the obstacles, not the
+            robot's own body).
+        swing_above_m: when the swing meets an obstacle, it is planned again
+            through the arm raised first (``swing_via``) at the pregrasp's lift
+            height, then through the pregrasp this much higher (the hand comes
+            down onto it) [m].
         prefer_untried: rank feasible approaches not yet chosen in this run
             (the previous plan on the blackboard lists them) before those
             already tried: a recovery grasps "with the next approach", and falls
@@ -201,6 +225,12 @@ class PlanGraspParams:
     min_pinch_m: float = 0.008
     closing_squeeze_m: float = 0.01
     closing_clearance_m: float = 0.001
+    high_via: str | None = None
+    low_via: str | None = "pregrasp_low_via"
+    swing_step_rad: float = 0.05
+    swing_above_m: float = 0.10
+    swing_margin_m: float = 0.0
+    swing_via: str = "neutral"
     prefer_untried: bool = False
 
     def __post_init__(self) -> None:
@@ -225,6 +255,15 @@ class PlanGraspParams:
             raise ValueError(
                 "min_pinch_m, closing_squeeze_m and closing_clearance_m must be in "
                 "[0, 0.05]"
+            )
+        if not (
+            0.0 <= self.swing_step_rad <= 0.5
+            and 0.0 <= self.swing_above_m <= 0.5
+            and 0.0 <= self.swing_margin_m <= 0.05
+        ):
+            raise ValueError(
+                "swing_step_rad and swing_above_m must be in [0, 0.5], "
+                "swing_margin_m in [0, 0.05]"
             )
         if min(self.samples, self.insert_samples) < 2:
             raise ValueError("samples and insert_samples must be at least 2")
@@ -276,6 +315,11 @@ class GraspPlan:
         ranking: every approach's prediction, the chosen one first.
         tried: the approaches chosen by this and earlier plans of the run, in
             order (this plan's last).
+        pregrasp_via: the arm configurations passed through on the way to the
+            pregrasp, in order, each with its name (the surface's via, and those
+            the swing check added).
+        swing: what the swing check changed (``"the lift raised first"``), or
+            ``""``.
     """
 
     target: Target
@@ -290,6 +334,8 @@ class GraspPlan:
     path_world: FloatArray
     ranking: tuple[ApproachPrediction, ...] = field(default_factory=tuple)
     tried: tuple[str, ...] = ()
+    pregrasp_via: tuple[tuple[str, Mapping[str, float]], ...] = ()
+    swing: str = ""
 
     def summary(self) -> dict[str, object]:
         """The plan as plain data, for the trial record."""
@@ -311,6 +357,9 @@ class GraspPlan:
             # the approaches earlier plans of the run chose (only after a
             # recovery planned again, so earlier records compare as before)
             **({"tried": list(self.tried[:-1])} if len(self.tried) > 1 else {}),
+            # only when the swing to the pregrasp was changed (so other records
+            # compare as before)
+            **({"swing": self.swing} if self.swing else {}),
             "ranking": [
                 {
                     "approach": p.approach,
@@ -396,6 +445,13 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
                     raise SkillSetupError(
                         self.name, f"approach {spec.name}: {exc}"
                     ) from exc
+        for via in (self.params.high_via, self.params.low_via, self.params.swing_via):
+            if via is None:
+                continue
+            try:
+                robot.hsr.configuration(via)
+            except UnknownNameError as exc:
+                raise SkillInputError(self.name, exc) from exc
         self._collision = RobotCollision(robot.kinematics)
         self.last_ranking: tuple[ApproachPrediction, ...] = ()
 
@@ -452,19 +508,8 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
             best = usable[0][1]
         ranked = tuple(ranking)
         if best is not None:
-            best = GraspPlan(
-                target=best.target,
-                approach=best.approach,
-                orientation_world=best.orientation_world,
-                grasp_point_world=best.grasp_point_world,
-                approach_point_world=best.approach_point_world,
-                pregrasp=best.pregrasp,
-                pregrasp_name=best.pregrasp_name,
-                base_world=best.base_world,
-                primitive=best.primitive,
-                path_world=best.path_world,
-                ranking=ranked,
-                tried=(*tried, best.approach.name),
+            best = dataclasses.replace(
+                best, ranking=ranked, tried=(*tried, best.approach.name)
             )
         return best, ranked
 
@@ -489,6 +534,8 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
             prediction.failure is FailureReason.PREDICTED_COLLISION
             and prediction.closest.endswith("/table")
             and not prediction.closest.startswith("fingers/")
+            and " on the swing " not in prediction.message
+            and " while the base " not in prediction.message
         ):
             height = self._grasp_point(spec, target, base)[2]
             for step in self.params.raise_steps_m:
@@ -580,6 +627,7 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
                     base_world=scope["base_goal"],
                     primitive=primitive,
                     path_world=scope["waypoints"],
+                    pregrasp_via=scope.get("vias", ()),
                 )
             return (
                 ApproachPrediction(
@@ -603,6 +651,7 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         # The fingers open, as they are on the approach.
         now[GRIPPER_JOINT] = hsr.spec.gripper.angle_for_width(p.open_width_m)
         reach = self.robot.server.reach_check
+        here = now
         base_goal, now = self._place_base(
             spec, target, now, approach, rotation, back_m=back_m
         )
@@ -756,11 +805,25 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
             waypoints = np.vstack(
                 [path, np.linspace(approach, grasp, p.insert_samples)[1:]]
             )
+        # 7. The swing to the pregrasp, which happens first: the base drives with
+        # the arm as it is, then the arm's joints move on one profile.
+        vias, swing, hit = self._swing(here, now, start_positions, surface, obstacles)
+        scope["vias"] = vias
+        if hit is not None:
+            clearance, where = hit
+            return fail(
+                FailureReason.PREDICTED_COLLISION,
+                f"{clearance.geom} meets the {clearance.obstacle} {where} "
+                f"(clearance {clearance.distance_m * 100:.1f} cm)",
+                clearance.distance_m,
+                f"{clearance.geom}/{clearance.obstacle}",
+            )
         prediction = ApproachPrediction(
             approach=spec.name,
             feasible=True,
             failure=None,
-            message=f"clear by {worst[0] * 100:.1f} cm ({worst[1]})",
+            message=f"clear by {worst[0] * 100:.1f} cm ({worst[1]})"
+            + (f"; {swing}" if swing else ""),
             min_clearance_m=worst[0],
             closest=worst[1],
         )
@@ -775,8 +838,112 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
             base_world=base_goal,
             primitive=primitive,
             path_world=waypoints,
+            pregrasp_via=vias,
+            swing=swing,
         )
         return prediction, plan
+
+    def _swing(
+        self,
+        here: Mapping[str, float],
+        moved: Mapping[str, float],
+        pregrasp: Mapping[str, float],
+        surface: str,
+        obstacles: Sequence[Obstacle],
+    ) -> tuple[
+        tuple[tuple[str, Mapping[str, float]], ...], str, tuple[Clearance, str] | None
+    ]:
+        """The vias of a swing to ``pregrasp`` that meets no obstacle.
+
+        The base drives from ``here`` to ``moved`` with the arm as it is; then the
+        arm's joints move on one profile (a straight line in joint space) through
+        the surface's via to the pregrasp. When that meets an obstacle, the lift
+        is raised first to the pregrasp's height, and then, failing that, the arm
+        swings to the pregrasp ``swing_above_m`` higher and the lift lowers it.
+
+        Returns:
+            The vias (the surface's when no swing is clear), what was changed
+            (``""``: nothing), and the first obstacle met with where (``None``
+            when a swing is clear).
+        """
+        p = self.params
+        name = p.low_via if surface == "low" else p.high_via
+        hsr = self.robot.hsr
+        first: tuple[tuple[str, Mapping[str, float]], ...] = ()
+        if name is not None:
+            via = hsr.configuration(name)
+            first = ((name, {j: float(via[j]) for j in ARM_JOINTS}),)
+        if p.swing_step_rad <= 0.0:
+            return first, "", None
+        hit = self._segment_hit(here, moved, obstacles)
+        if hit is not None:
+            return first, "", (hit[0], f"while the base drives in ({hit[1]:.0f}%)")
+        goal = {j: float(pregrasp[j]) for j in ARM_JOINTS}
+        tucked = hsr.configuration(p.swing_via)
+        carry = {j: float(tucked[j]) for j in ARM_JOINTS}
+        lift = "arm_lift_joint"
+        low, high = hsr.joint_limits(lift)
+        top = high - p.limit_margin * (high - low)
+        candidates: list[tuple[str, tuple[tuple[str, Mapping[str, float]], ...]]] = [
+            ("", first)
+        ]
+        raised = {**carry, lift: goal[lift]}
+        candidates.append(("the arm raised first", (*first, ("arm_raised", raised))))
+        above = min(top, goal[lift] + p.swing_above_m)
+        if above > goal[lift] + 0.01:
+            up = {**carry, lift: above}
+            down = {**goal, lift: above}
+            rise = (above - goal[lift]) * 100
+            candidates.append(
+                (
+                    f"the hand lowered onto the pregrasp from {rise:.0f} cm",
+                    (*first, ("arm_raised", up), ("above_pregrasp", down)),
+                )
+            )
+        met: tuple[Clearance, str] | None = None
+        for change, vias in candidates:
+            state: Mapping[str, float] = moved
+            found = None
+            for leg, config in (*vias, ("the pregrasp", goal)):
+                after = {**state, **config}
+                hit = self._segment_hit(state, after, obstacles)
+                if hit is not None:
+                    found = (
+                        hit[0],
+                        f"on the swing to the pregrasp ({hit[1]:.0f}% of the move "
+                        f"to {leg})",
+                    )
+                    break
+                state = after
+            if found is None:
+                return vias, change, None
+            met = met or found
+        return first, "", met
+
+    def _segment_hit(
+        self,
+        start: Mapping[str, float],
+        end: Mapping[str, float],
+        obstacles: Sequence[Obstacle],
+    ) -> tuple[Clearance, float] | None:
+        """The first clearance under its margin on the straight joint move.
+
+        Checked every ``swing_step_rad`` of the largest joint motion, the end
+        included, the start not. Returns the clearance and where [% of the move].
+        """
+        p = self.params
+        joints = [j for j in end if abs(end[j] - start[j]) > 1e-9]
+        if not joints:
+            return None
+        span = max(abs(end[j] - start[j]) for j in joints)
+        n = max(1, math.ceil(span / p.swing_step_rad))
+        for k in range(1, n + 1):
+            s = k / n
+            state = {**start, **{j: start[j] + s * (end[j] - start[j]) for j in joints}}
+            for c in self._collision.clearances(state, obstacles):
+                if c.distance_m < p.swing_margin_m:
+                    return c, 100.0 * s
+        return None
 
     def _sigma_min(self, positions: Mapping[str, float]) -> float:
         """The arm's smallest position singular value at ``positions``."""

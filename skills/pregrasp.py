@@ -1,7 +1,9 @@
 """``pregrasp``: the arm to the pregrasp of the planned approach, or of the surface.
 
 With a grasp plan on the blackboard (``plan_grasp``), the arm goes to the pregrasp
-computed for the chosen approach and this target. Without one, as in the paper: one
+computed for the chosen approach and this target, through the configurations the
+plan's swing check chose (the planner's own ``high_via`` / ``low_via``, and those it
+added; this skill's vias are then not used). Without one, as in the paper: one
 pregrasp configuration per surface (a lower one for low surfaces), chosen here from
 the detected table height rather than from a scene name the robot could not know.
 The joints move together (one minimum-jerk profile) so the hand does not sweep
@@ -87,8 +89,9 @@ class Pregrasp(SequencedSkill[PregraspParams]):
                 x, y, yaw = plan.base_world
                 base = BasePoseGoal(x_m=x, y_m=y, yaw_rad=yaw)
                 steps.append(GoalStep("base for the approach", lambda: base))
-            if via is not None:
-                steps.append(GoalStep(f"to {via}", self._goal_for(via)))
+            for label, positions in plan.pregrasp_via:
+                goal = self._goal_for(label, dict(positions))
+                steps.append(GoalStep(f"to {label}", goal))
             if plan.pregrasp is not None:
                 label = f"pregrasp_{plan.approach.name}"
                 goal = self._goal_for(label, dict(plan.pregrasp))
