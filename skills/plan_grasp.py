@@ -215,7 +215,7 @@ class PlanGraspParams:
     tolerance_m: float = 0.01
     open_width_m: float = 0.135
     limit_margin: float = 0.005
-    min_edge_distance_m: float = 0.40
+    min_edge_distance_m: float = 0.33
     min_base_move_m: float = 0.02
     enforce: bool = True
     felt_obstacle_m: float = 0.0
@@ -544,6 +544,11 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
                     break  # the object has no room higher up
                 height = higher
                 variants.append((f"the grasp raised {step * 100:.0f} cm", step, 0.0))
+            # The forearm's height over the table changes with the arm's stretch.
+            variants += [
+                (f"the base placed {back * 100:.0f} cm back", 0.0, back)
+                for back in self.params.back_steps_m
+            ]
         elif (
             prediction.failure is FailureReason.UNREACHABLE
             and prediction.message.startswith("the path ")
@@ -963,10 +968,10 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
     ) -> tuple[tuple[float, float, float] | None, dict[str, float]]:
         """Where the base should stand for the arm to reach the approach point.
 
-        The whole-body reach check (base x-y free) from the approach's seeds, then
-        ``back_m`` further back along the heading; the base never comes nearer the
-        seen edge than ``min_edge_distance_m``, never turns, and stays where it is
-        when the move would be small.
+        The whole-body reach check (base x-y free) from the approach's seeds; the
+        base never comes nearer the seen edge than ``min_edge_distance_m``, then
+        stands ``back_m`` further back along the heading; it never turns, and
+        stays where it is when the move would be small.
         """
         p = self.params
         best, _room, _error = self._best_reach(spec, now, approach, rotation, True)
@@ -974,11 +979,12 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
             return None, now
         yaw = now[BASE_JOINTS[2]]
         heading = np.array([math.cos(yaw), math.sin(yaw)])
-        xy = np.array([best[BASE_JOINTS[0]], best[BASE_JOINTS[1]]]) - back_m * heading
+        xy = np.array([best[BASE_JOINTS[0]], best[BASE_JOINTS[1]]])
         if target.near_edge_world is not None:
             edge = float(heading @ (np.asarray(target.near_edge_world[:2]) - xy))
             if edge < p.min_edge_distance_m:
                 xy = xy - (p.min_edge_distance_m - edge) * heading
+        xy = xy - back_m * heading
         here = np.array([now[BASE_JOINTS[0]], now[BASE_JOINTS[1]]])
         if float(np.linalg.norm(xy - here)) < p.min_base_move_m:
             return None, now
