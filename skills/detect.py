@@ -8,7 +8,10 @@ image's border (part of the object outside the view: its box is short on that
 side) is not taken at once: the head turns to centre the object's visible points
 and looks again, and the new view is taken (the cut one only if the object is not
 found there); the skill succeeds once the head is back at the sweep's tilt, where
-the arm's moves expect it.
+the arm's moves expect it. With ``find_edge``, a detection whose frame does not
+show the table's near edge (the top runs off the image's bottom, as at the coffee
+table) is followed by one more look, the head tilted down to ``edge_tilt_rad``, to
+find it there: ``align`` and ``plan_grasp`` keep the base off the edge they know.
 """
 
 from __future__ import annotations
@@ -63,6 +66,10 @@ class DetectParams:
         recentre: look again with the object centred when a detection touches
             the image's border (off by default: the paper's pipeline and the
             baseline campaigns detect once; the planning trees turn it on).
+        find_edge: when the detection's frame does not show the table's near
+            edge, look once more with the head at ``edge_tilt_rad`` to find it
+            (off by default, as ``recentre``; the planning trees turn it on).
+        edge_tilt_rad: the head's tilt for that look [rad].
     """
 
     __pydantic_config__ = SPEC_CONFIG
@@ -74,6 +81,8 @@ class DetectParams:
     settle_max_s: float = 1.5
     same_surface_m: float | None = None
     recentre: bool = False
+    find_edge: bool = False
+    edge_tilt_rad: float = -1.0
 
     def __post_init__(self) -> None:
         """Validate ranges."""
@@ -108,6 +117,8 @@ class Detect(Skill[DetectParams]):
         self._last_message = ""
         self._cut: tuple[Detection, RGBDFrame] | None = None
         self._seen: tuple[Detection, RGBDFrame] | None = None
+        self._edge_for: tuple[Detection, RGBDFrame] | None = None
+        self._edge_m: float | None = None
 
     def initialise(self) -> None:
         """Point the head at the first tilt."""
@@ -115,6 +126,8 @@ class Detect(Skill[DetectParams]):
         self._last_message = ""
         self._cut = None
         self._seen = None
+        self._edge_for = None
+        self._edge_m = None
         self._look()
 
     def _look(self) -> None:
@@ -148,6 +161,19 @@ class Detect(Skill[DetectParams]):
             # Back to where the sweep looked, then the target.
             if self._head_back():
                 return self._found(*self._seen)
+            return Status.RUNNING
+        if self._edge_for is not None:
+            if not self._settled():
+                self.feedback_message = "looking down for the table's near edge"
+                return Status.RUNNING
+            seen, frame = self._edge_for
+            self._edge_m = near_edge_distance_m(
+                self._robot.hsr.rgbd(),
+                seen.plane,
+                self._robot.hsr.base_pose().T_world_base,
+            )
+            self._seen = (seen, frame)
+            self._look()
             return Status.RUNNING
         if not self._settled():
             self.feedback_message = (
@@ -194,6 +220,16 @@ class Detect(Skill[DetectParams]):
         succeeds once it has settled, with ``result`` (the centred look's
         detection, or the cut-off one when the centred look lost the object).
         """
+        pose = self._robot.hsr.base_pose()
+        if (
+            self.params.find_edge
+            and near_edge_distance_m(frame, result.plane, pose.T_world_base) is None
+        ):
+            self._edge_for = (result, frame)
+            self._robot.hsr.command_head(self.params.pan_rad, self.params.edge_tilt_rad)
+            self._since_s = self.context.clock.now()
+            self.feedback_message = "found; looking down for the table's near edge"
+            return Status.RUNNING
         if self._cut is None:
             return self._found(result, frame)
         self._seen = (result, frame)
@@ -204,7 +240,11 @@ class Detect(Skill[DetectParams]):
     def _found(self, result: Detection, frame: RGBDFrame) -> Status:
         """Write the target of ``result`` seen in ``frame``."""
         pose = self._robot.hsr.base_pose()
-        edge = near_edge_distance_m(frame, result.plane, pose.T_world_base)
+        edge = (
+            self._edge_m
+            if self._edge_for is not None
+            else near_edge_distance_m(frame, result.plane, pose.T_world_base)
+        )
         edge_world = None
         if edge is not None:
             edge_world = (pose.T_world_base @ [edge, 0.0, result.table_height_m, 1.0])[

@@ -40,6 +40,7 @@ from numpy.typing import NDArray
 
 from common import SPEC_CONFIG
 from common.errors import InputError
+from primitives.stepper import DMPStepper
 from skills.approach import (
     ApproachSpec,
     InsertRule,
@@ -52,6 +53,7 @@ from skills.approach import (
 from skills.context import RobotHandles
 from skills.errors import SkillInputError, SkillSetupError
 from skills.failure import Failure, FailureReason
+from skills.hand_motion import straight_move
 from skills.keys import FAILURE, GRASP_PLAN, TARGET_POSE
 from skills.sequenced import SequencedSkill
 from skills.skill import Skill
@@ -62,7 +64,9 @@ from world.errors import UnknownNameError
 from world.perception import Detection
 from world.robot.collision import Clearance, Obstacle, RobotCollision, box_obstacle
 from world.robot.names import ARM_JOINTS, BASE_JOINTS, GRASP_SITE, GRIPPER_JOINT
-from world.rotations import rotation_error, rotation_z
+from world.rotations import rotation_error
+from world.wholebody.goals import FollowMotionGoal, MotionOutcome
+from world.wholebody.preview import MotionPreview, preview_follow
 
 __all__ = (
     "ApproachPrediction",
@@ -120,14 +124,23 @@ class PlanGraspParams:
         approach_speed_mps: mean hand speed along the primitive, as ``grasp``
             executes it [m/s].
         min_approach_s: shortest primitive duration [s].
-        samples: waypoints checked along the primitive [-].
-        insert_samples: waypoints checked along the straight move [-].
+        insert_speed_mps: peak hand speed of the straight move in, as ``grasp``
+            executes it [m/s].
+        use_base: the base joins near the arm's singularity, as in ``grasp``.
+        check_every: the sweep checks the previewed path every this many
+            control periods (and at its end) [-].
         table_margin_m: a robot geom closer than this to the perceived table top is
             a predicted collision [m].
         object_margin_m: ... closer than this to the object's box, on the
             primitive's part of the path (the straight move in ends at it) [m].
         table_depth_m: the perceived table top reaches this far from its seen near
             edge [m].
+        unseen_edge_m: when the near edge was not seen, the table top is taken
+            to begin this far ahead of the base where the plan puts it (its
+            front: the HSR's base is 0.43 m across) [m]. Taken 15 cm before the
+            object instead, the coffee table's edge was 16 cm nearer than
+            planned, and a forearm planned clear by 1.2 cm touched the table at
+            34 N (stress ball, seed 104 of ``table1_approaches``).
         orientation_tolerance_deg: the pregrasp must hold the approach's
             orientation this well [deg].
         tolerance_m: reach tolerance of the pregrasp and the waypoints [m].
@@ -135,7 +148,11 @@ class PlanGraspParams:
         limit_margin: a waypoint that needs the lift within this share of its
             range of a limit is unreachable: the servo would push on its stop [-].
         min_edge_distance_m: a base placed for the approach stays at least this
-            far behind the table's seen near edge (as ``align`` keeps it) [m].
+            far behind a high table's seen near edge [m]. The sweep and the swing
+            check see the table top, not what is under it, nor the arm's swing up
+            from below a high top's edge, which needs room in front of it.
+        low_min_edge_distance_m: the same for a low table, whose top the arm
+            passes above (0.25 m: the base's front 3.5 cm from the edge) [m].
         min_base_move_m: a base placement nearer than this to where the base is
             is not driven to [m].
         enforce: fail before moving when no approach is feasible; ``False`` runs
@@ -206,16 +223,19 @@ class PlanGraspParams:
     )
     approach_speed_mps: float = 0.06
     min_approach_s: float = 2.5
-    samples: int = 20
-    insert_samples: int = 5
+    insert_speed_mps: float = 0.06
+    use_base: bool = True
+    check_every: int = 3
     table_margin_m: float = 0.003
     object_margin_m: float = 0.0
     table_depth_m: float = 1.2
+    unseen_edge_m: float = 0.25
     orientation_tolerance_deg: float = 10.0
     tolerance_m: float = 0.01
     open_width_m: float = 0.135
     limit_margin: float = 0.005
     min_edge_distance_m: float = 0.33
+    low_min_edge_distance_m: float = 0.25
     min_base_move_m: float = 0.02
     enforce: bool = True
     felt_obstacle_m: float = 0.0
@@ -265,8 +285,8 @@ class PlanGraspParams:
                 "swing_step_rad and swing_above_m must be in [0, 0.5], "
                 "swing_margin_m in [0, 0.05]"
             )
-        if min(self.samples, self.insert_samples) < 2:
-            raise ValueError("samples and insert_samples must be at least 2")
+        if not 1 <= self.check_every <= 100:
+            raise ValueError("check_every must be in [1, 100]")
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -655,10 +675,9 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         )
         # The fingers open, as they are on the approach.
         now[GRIPPER_JOINT] = hsr.spec.gripper.angle_for_width(p.open_width_m)
-        reach = self.robot.server.reach_check
         here = now
         base_goal, now = self._place_base(
-            spec, target, now, approach, rotation, back_m=back_m
+            spec, target, now, approach, rotation, back_m=back_m, surface=surface
         )
         pregrasp: dict[str, float] | None = None
         pregrasp_name: str | None = None
@@ -688,23 +707,38 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
             :3, 3
         ]
 
-        # 3. The primitive from the pregrasp hand to the approach point, in the base
-        # frame frozen now, then the straight move in.
-        base_rot = rotation_z(pose.yaw_rad)
-        base_t = np.array([pose.x_m, pose.y_m, 0.0])
+        # 3-4. The primitive from the pregrasp hand to the approach point, then the
+        # straight move in: the goals ``grasp`` will send, run by the server's
+        # own control law on the kinematic model (world.wholebody.preview), so the
+        # arm and the base are where the server will drive them.
         dmp = self.robot.library.primitive(primitive).subset(("x", "y", "z"))
         distance = float(np.linalg.norm(approach - start_hand))
-        duration = max(p.min_approach_s, distance / p.approach_speed_mps)
-        rollout = dmp.rollout(
-            base_rot.T @ (start_hand - base_t),
-            base_rot.T @ (approach - base_t),
-            duration,
-            duration / (p.samples - 1),
+        approach_goal = FollowMotionGoal(
+            motion=DMPStepper(dmp),
+            goal_world=approach,
+            duration_s=max(p.min_approach_s, distance / p.approach_speed_mps),
+            orientation_world=rotation,
+            tolerance_m=p.tolerance_m,
+            use_base=p.use_base,
         )
-        path = (base_rot @ rollout.y.T).T + base_t
-        insert = np.linspace(approach, grasp, p.insert_samples)[1:]
-        waypoints = np.vstack([path, insert])
-        n_primitive = len(path)
+        offset = float(np.linalg.norm(grasp - approach))
+        insert_goal = straight_move(
+            grasp,
+            duration_s=max(1.0, 1.875 * offset / p.insert_speed_mps),
+            orientation_world=rotation,
+            tolerance_m=p.tolerance_m,
+            use_base=p.use_base,
+        )
+        previews = []
+        state = dict(start_positions)
+        for goal in (approach_goal, insert_goal):
+            preview = self._preview(goal, state)
+            previews.append(preview)
+            state = preview.positions(len(preview.states) - 1)
+            if preview.outcome is not MotionOutcome.SUCCEEDED:
+                break
+        n_primitive = len(previews[0].states)
+        waypoints = np.vstack([pv.grasp_points for pv in previews])
         scope.update(
             grasp=grasp,
             approach=approach,
@@ -713,40 +747,33 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
             base_goal=base_goal,
             waypoints=waypoints,
         )
-
-        # 4-5. Kinematics and the sweep along the path.
-        obstacles = self._obstacles(target, detection, forward)
-        state = dict(start_positions)
-        worst = (math.inf, "")
-        sigma_high = self.robot.server.params.sigma_high
-        for k, point in enumerate(waypoints):
-            # As the server moves: the arm alone, the base joining only where the
-            # arm is stretched (its smallest singular value below sigma_h).
-            step = reach.check(
-                state,
-                point,
-                orientation_world=rotation,
-                use_base=False,
-                tolerance_m=p.tolerance_m,
-            )
-            if not step.reachable and self._sigma_min(state) < sigma_high:
-                step = reach.check(
-                    state,
-                    point,
-                    orientation_world=rotation,
-                    use_base=True,
-                    tolerance_m=p.tolerance_m,
-                )
-            share = 100.0 * k / (len(waypoints) - 1)
-            if not step.reachable:
+        total = sum(len(pv.states) for pv in previews)
+        for k, preview in enumerate(previews):
+            if preview.outcome is not MotionOutcome.SUCCEEDED:
+                share = 100.0 * (n_primitive * k + len(preview.states)) / total
+                point = preview.grasp_points[-1]
                 return fail(
                     FailureReason.UNREACHABLE,
                     f"the path leaves the robot's reach at {share:.0f}% "
-                    f"({np.round(point, 3).tolist()}, "
-                    f"error {step.error_m * 100:.1f} cm)",
+                    f"({np.round(point, 3).tolist()}: {preview.outcome.value}, "
+                    f"{preview.message})",
                 )
-            state.update(step.positions)
-            pinned = self._at_limit(state)
+
+        # 5. The sweep along the path, every ``check_every`` control periods.
+        stand = np.array([here[BASE_JOINTS[0]], here[BASE_JOINTS[1]]])
+        obstacles = self._obstacles(target, detection, forward, stand)
+        worst = (math.inf, "")
+        geoms = self._collision.geom_names
+        checked = [(0, k) for k in range(0, n_primitive, p.check_every)] + [
+            (1, k) for k in range(0, len(previews[1].states), p.check_every)
+        ]
+        checked += [(1, len(previews[1].states) - 1)]
+        for part, k in checked:
+            preview = previews[part]
+            at = preview.positions(k)
+            share = 100.0 * (part * n_primitive + k) / (total - 1)
+            point = preview.grasp_points[k]
+            pinned = self._at_limit(at)
             if pinned is not None:
                 return fail(
                     FailureReason.UNREACHABLE,
@@ -756,10 +783,8 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
             # On the straight move in the hand is meant to be at the object: the
             # fitted box is a hull (a bowl's hollow, the space around a handle), so
             # only the primitive's part of the path is checked against it.
-            inserting = k >= n_primitive - 1
-            geoms = self._collision.geom_names
-            skip = [f"{g}/object" for g in geoms] if inserting else []
-            for c in self._collision.clearances(state, obstacles, skip=skip):
+            skip = [f"{g}/object" for g in geoms] if part == 1 else []
+            for c in self._collision.clearances(at, obstacles, skip=skip):
                 margin = (
                     p.table_margin_m if c.obstacle == "table" else p.object_margin_m
                 )
@@ -773,6 +798,7 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
                         c.distance_m,
                         f"{c.geom}/{c.obstacle}",
                     )
+        state = {**start_positions, **state}
         # 6. Closing: the parallelogram fingers swing forward along the approach
         # axis as they close on the object; raise the grasp until they clear the
         # table, within the object's height.
@@ -807,9 +833,8 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
                 )
             grasp = grasp + np.array([0.0, 0.0, rise])
             approach = approach + np.array([0.0, 0.0, rise])
-            waypoints = np.vstack(
-                [path, np.linspace(approach, grasp, p.insert_samples)[1:]]
-            )
+            waypoints = waypoints.copy()
+            waypoints[n_primitive:, 2] += rise
         # 7. The swing to the pregrasp, which happens first: the base drives with
         # the arm as it is, then the arm's joints move on one profile.
         vias, swing, hit = self._swing(here, now, start_positions, surface, obstacles)
@@ -950,11 +975,20 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
                     return c, 100.0 * s
         return None
 
-    def _sigma_min(self, positions: Mapping[str, float]) -> float:
-        """The arm's smallest position singular value at ``positions``."""
-        kin = self.robot.kinematics
-        jac = kin.frame_jacobian(GRASP_SITE, kin.configuration(positions), ARM_JOINTS)
-        return float(np.linalg.svd(jac[:3], compute_uv=False)[-1])
+    def _preview(
+        self, goal: FollowMotionGoal, positions: Mapping[str, float]
+    ) -> MotionPreview:
+        """``goal`` from ``positions`` as the server would run it, on the model."""
+        hsr, server = self.robot.hsr, self.robot.server
+        limits = {j: hsr.joint_limits(j) for j in ARM_JOINTS}
+        return preview_follow(
+            goal,
+            positions,
+            spec=hsr.spec,
+            limits=limits,
+            params=server.params,
+            kinematics=self.robot.kinematics,
+        )
 
     def _place_base(
         self,
@@ -965,6 +999,7 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         rotation: FloatArray,
         *,
         back_m: float,
+        surface: str,
     ) -> tuple[tuple[float, float, float] | None, dict[str, float]]:
         """Where the base should stand for the arm to reach the approach point.
 
@@ -982,8 +1017,11 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         xy = np.array([best[BASE_JOINTS[0]], best[BASE_JOINTS[1]]])
         if target.near_edge_world is not None:
             edge = float(heading @ (np.asarray(target.near_edge_world[:2]) - xy))
-            if edge < p.min_edge_distance_m:
-                xy = xy - (p.min_edge_distance_m - edge) * heading
+            keep = (
+                p.low_min_edge_distance_m if surface == "low" else p.min_edge_distance_m
+            )
+            if edge < keep:
+                xy = xy - (keep - edge) * heading
         xy = xy - back_m * heading
         here = np.array([now[BASE_JOINTS[0]], now[BASE_JOINTS[1]]])
         if float(np.linalg.norm(xy - here)) < p.min_base_move_m:
@@ -1067,22 +1105,28 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         return math.degrees(angle) <= self.params.orientation_tolerance_deg
 
     def _obstacles(
-        self, target: Target, detection: Detection, forward: FloatArray
+        self,
+        target: Target,
+        detection: Detection,
+        forward: FloatArray,
+        stand: FloatArray,
     ) -> list[Obstacle]:
         """The perceived table top (a slab from the near edge) and the object's box.
 
         The slab is ``_SLAB_M`` thick below the detected top, ``table_depth_m`` deep
-        from the seen near edge (or from 15 cm before the object when the edge was
-        not seen) and 2 m wide: the robot sees the top, not the table's extent.
+        from the seen near edge and 2 m wide: the robot sees the top, not the
+        table's extent. When the edge was not seen (the top runs off the bottom of
+        the image: the edge is nearer than anything in view, as at the coffee
+        table), the slab starts ``unseen_edge_m`` ahead of ``stand``, where the
+        plan puts the base (x, y): at its front.
         """
         p = self.params
         top = target.table_height_m
         thickness = _SLAB_M
-        edge = (
-            np.asarray(target.near_edge_world, dtype=np.float64)
-            if target.near_edge_world is not None
-            else np.asarray(detection.box.center_world) - 0.15 * forward
-        )
+        if target.near_edge_world is not None:
+            edge = np.asarray(target.near_edge_world, dtype=np.float64)
+        else:
+            edge = np.array([stand[0], stand[1], top]) + p.unseen_edge_m * forward
         yaw = math.atan2(forward[1], forward[0])
         centre = edge + 0.5 * p.table_depth_m * forward
         centre = np.array([centre[0], centre[1], top - 0.5 * thickness])

@@ -22,7 +22,9 @@ root:
         retry: {attempts: 5}
         child:
           skill: detect
-          params: {recentre: true}   # an object cut off by the view: look again
+          # an object cut off by the view: look again; the table's near edge out
+          # of view (the coffee table): look down for it
+          params: {recentre: true, find_edge: true}
     - skill: align
     - skill: plan_grasp
       params:

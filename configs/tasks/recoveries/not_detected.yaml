@@ -14,10 +14,10 @@ root:
       children:
         - skill: detect
           name: look_left
-          params: {pan_rad: 0.5, same_surface_m: 0.05, recentre: true}
+          params: {pan_rad: 0.5, same_surface_m: 0.05, recentre: true, find_edge: true}
         - skill: detect
           name: look_right
-          params: {pan_rad: -0.5, same_surface_m: 0.05, recentre: true}
+          params: {pan_rad: -0.5, same_surface_m: 0.05, recentre: true, find_edge: true}
         - sequence: step_back_and_look
           memory: true
           children:
@@ -26,5 +26,5 @@ root:
               params: {lift_m: 0.0, back_m: 0.30}
             - skill: detect
               name: look_wide
-              params: {tilts_rad: [-0.35, -0.55, -0.75, -0.95], same_surface_m: 0.05, recentre: true}
+              params: {tilts_rad: [-0.35, -0.55, -0.75, -0.95], same_surface_m: 0.05, recentre: true, find_edge: true}
     - include: pick_from_target.yaml

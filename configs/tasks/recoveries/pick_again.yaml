@@ -40,7 +40,7 @@ root:
           # only on the table it was on: an object that fell to the floor or
           # onto the robot is not picked up from here (the arm would swing
           # into the table)
-          params: {correction: "{correction}", same_surface_m: 0.05, recentre: true}
+          params: {correction: "{correction}", same_surface_m: 0.05, recentre: true, find_edge: true}
     - include: pick_from_target.yaml
       args:
         table_margin_m: "{table_margin_m}"
