@@ -749,6 +749,22 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         )
         total = sum(len(pv.states) for pv in previews)
         for k, preview in enumerate(previews):
+            arm = [
+                (at, joints)
+                for at, joints in preview.pushed
+                if any(j in ARM_JOINTS for j in joints)
+            ]
+            if arm:
+                at, joints = arm[0]
+                share = 100.0 * (n_primitive * k + at) / total
+                point = preview.grasp_points[at]
+                # On the robot the servo pushes on its stop: the joint's effort
+                # rises to the safety stop (5 N m at the shoulder).
+                return fail(
+                    FailureReason.UNREACHABLE,
+                    f"the path pushes {', '.join(joints)} on its limit at "
+                    f"{share:.0f}% ({np.round(point, 3).tolist()})",
+                )
             if preview.outcome is not MotionOutcome.SUCCEEDED:
                 share = 100.0 * (n_primitive * k + len(preview.states)) / total
                 point = preview.grasp_points[-1]
@@ -1077,20 +1093,25 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         return room
 
     def _at_limit(self, positions: Mapping[str, float]) -> str | None:
-        """The lift, if within ``limit_margin`` of its range's ends.
+        """The lift or the shoulder, if at an end of its range.
 
-        Only the lift: pushed on its stop it carries the arm's weight there, and
-        its effort trips the safety stop; the rotary joints' limits (the arm
-        straight up, the wrist bent fully) are reached harmlessly.
+        The lift within ``limit_margin`` of its range's ends: pushed on its stop
+        it carries the arm's weight there, and its effort trips the safety stop.
+        The shoulder (``arm_flex_joint``) where the server stops it, within its
+        joint-limit margin (and 3 mrad): the arm straight up held there, its
+        effort passed the 5 N m stop in every one of the dining table's cookies
+        boxes planned with the base 0.33 m from the edge (seeds 100, 101, 105).
+        The wrist's and the roll's limits are reached harmlessly.
         """
         hsr = self.robot.hsr
-        for joint in ("arm_lift_joint",):
-            low, high = hsr.joint_limits(joint)
-            if not (math.isfinite(low) and math.isfinite(high)):
-                continue
-            margin = self.params.limit_margin * (high - low)
-            if not low + margin <= positions[joint] <= high - margin:
-                return joint
+        low, high = hsr.joint_limits("arm_lift_joint")
+        margin = self.params.limit_margin * (high - low)
+        if not low + margin <= positions["arm_lift_joint"] <= high - margin:
+            return "arm_lift_joint"
+        low, high = hsr.joint_limits("arm_flex_joint")
+        margin = self.robot.server.params.joint_limit_margin + 0.003
+        if not low + margin <= positions["arm_flex_joint"] <= high - margin:
+            return "arm_flex_joint"
         return None
 
     def _holds(

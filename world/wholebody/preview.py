@@ -91,6 +91,9 @@ class KinematicRobot:
         self._base_target = np.zeros(3)
         self._base_applied = np.zeros(3)
         self._limits = {j: limits[j] for j in self._names if j in limits}
+        #: The joints commanded past a limit in the latest period (on the real
+        #: robot the servo pushes on the stop there, and its effort rises).
+        self.pushed: tuple[str, ...] = ()
 
     # ------------------------------------------------------------- reads
     @property
@@ -157,9 +160,14 @@ class KinematicRobot:
             self._base_target - self._base_applied, -self._base_step, self._base_step
         )
         q, dt = self._q, self._period
+        pushed = []
         for name, (low, high) in self._limits.items():
             k = self._index[name]
-            q[k] = min(high, max(low, q[k] + self._qd[k] * dt))
+            wanted = q[k] + self._qd[k] * dt
+            if wanted > high or wanted < low:
+                pushed.append(name)
+            q[k] = min(high, max(low, wanted))
+        self.pushed = tuple(pushed)
         x, y, t = (self._index[j] for j in BASE_JOINTS)
         c, s = math.cos(q[t]), math.sin(q[t])
         vx, vy, wz = self._base_applied
@@ -181,6 +189,8 @@ class MotionPreview:
             ``(n, len(joint_names))`` in the kinematics' order [m or rad].
         joint_names: the order of ``states``' columns.
         grasp_points: the grasp point every period, ``(n, 3)`` in the world [m].
+        pushed: the periods in which a joint was commanded past its limit, each
+            with the joints: the real servo would push on its stop there.
     """
 
     outcome: MotionOutcome
@@ -188,6 +198,7 @@ class MotionPreview:
     states: FloatArray
     joint_names: tuple[str, ...]
     grasp_points: FloatArray
+    pushed: tuple[tuple[int, tuple[str, ...]], ...] = ()
 
     def positions(self, k: int) -> dict[str, float]:
         """Period ``k``'s joint positions by name."""
@@ -225,11 +236,14 @@ def preview_follow(
     executor = FollowMotionExecutor(context, goal, feedback)
     names = kinematics.joint_names
     states = [robot.joint_positions(names)]
+    pushed: list[tuple[int, tuple[str, ...]]] = []
     finish: Finish | None = executor.start(0.0)
     while finish is None:
         finish = executor.step(robot.time_s)
         robot.advance()
         states.append(robot.joint_positions(names))
+        if robot.pushed:
+            pushed.append((len(states) - 1, robot.pushed))
     array = np.array(states)
     points = np.array(
         [
@@ -245,4 +259,5 @@ def preview_follow(
         states=array,
         joint_names=tuple(names),
         grasp_points=points,
+        pushed=tuple(pushed),
     )
