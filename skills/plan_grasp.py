@@ -218,6 +218,8 @@ class PlanGraspParams:
     approaches: tuple[str, ...] = (
         "sideways",
         "sideways_wall",
+        "sideways_tilted",
+        "sideways_wall_tilted",
         "angled",
         "top_down",
     )
