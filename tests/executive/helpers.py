@@ -17,7 +17,10 @@ from tests.executive.stubs import STUBS
 from tests.skills.fakes import make_context
 
 #: The approaches every shipped planner lists, in order of preference.
-SHIPPED_APPROACHES = "approaches: [sideways, sideways_wall, sideways_tilted, sideways_wall_tilted, angled, top_down]"
+SHIPPED_APPROACHES = (
+    "approaches: [sideways, sideways_wall, sideways_tilted, sideways_wall_tilted, "
+    "angled, top_down]"
+)
 
 
 def tasks_planning(folder: Path, approaches: Sequence[str]) -> Path:

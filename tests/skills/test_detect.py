@@ -207,3 +207,29 @@ def test_an_object_cut_off_by_the_image_border_is_looked_at_again(rig: Rig) -> N
     assert pan == pytest.approx(0.0, abs=0.03)
     assert tilt == pytest.approx(-0.45, abs=0.03)
     assert "found" in again.feedback_message
+
+
+#: The coffee table's near edge, x in the world [m] (configs/scenes/coffee_table.yaml:
+#: centre 0.725, depth 0.55).
+COFFEE_EDGE_X_M = 0.45
+
+
+def test_an_edge_out_of_view_is_looked_for_with_the_head_down() -> None:
+    from executive.trial.rig import cached_rig
+
+    # At the coffee table the sweep's first tilt sees the object but not the
+    # table's near edge: the top runs off the image's bottom.
+    coffee = cached_rig("coffee_table", "noodle_box")
+    driver = SkillDriver(coffee, seed=0)
+    plain = Detect(params=DetectParams())
+    assert driver.run_skill(plain) == Status.SUCCESS
+    assert driver.target().near_edge_world is None
+    driver = SkillDriver(coffee, seed=0)
+    looking = Detect(params=DetectParams(find_edge=True))
+    assert driver.run_skill(looking) == Status.SUCCESS
+    edge = driver.target().near_edge_world
+    assert edge is not None
+    assert edge[0] == pytest.approx(COFFEE_EDGE_X_M, abs=EDGE_TOL_M)
+    # The head is back at the sweep's tilt, where the arm's moves expect it.
+    tilt = coffee.robot.hsr.joint_positions(("head_tilt_joint",))[0]
+    assert tilt == pytest.approx(DetectParams().tilts_rad[0], abs=0.03)

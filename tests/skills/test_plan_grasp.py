@@ -49,6 +49,7 @@ def _plan_only(
         "  memory: true\n"
         "  children:\n"
         "    - skill: detect\n"
+        "      params: {find_edge: true}\n"  # as the planning trees look
         "    - skill: align\n" + children
     )
     return run_trial(TrialRequest(task=tree, scene=scene, object=obj, seed=seed))
@@ -73,11 +74,16 @@ def test_the_planned_sideways_approach_grasps_the_cup_on_the_coffee_table(
     assert "world/plan/path" in reader.entities_under("world/plan")
 
 
-def test_a_predicted_failure_ends_the_pick_up_before_the_arm_moves() -> None:
-    # The light ball 0.28 m from the dining table's edge (seed 104): sideways, the
-    # forearm would lie on the table top even with the grasp raised as far as the
-    # ball allows; the top-down pregrasp is out of the palm-down hand's reach.
-    record = _trial("dining_table", "light_ball", 104)
+def test_a_predicted_failure_ends_the_pick_up_before_the_arm_moves(
+    tmp_path: Path,
+) -> None:
+    # The light ball 0.28 m from the dining table's edge (seed 104), planned with
+    # the level approaches only: sideways, the forearm would lie on the table top
+    # even with the grasp raised as far as the ball allows; the top-down pregrasp
+    # is out of the palm-down hand's reach. (The trees' sideways_tilted takes it.)
+    level = ["sideways", "sideways_wall", "top_down"]
+    task = tasks_planning(tmp_path, level) / TASK.name
+    record = _trial("dining_table", "light_ball", 104, task)
     failure = record.failure
     assert failure is not None
     assert failure.node == "pick_up/plan_grasp", failure
@@ -116,13 +122,16 @@ def test_planning_again_prefers_an_approach_not_yet_tried(tmp_path: Path) -> Non
 
 
 def test_a_forearm_over_the_table_is_cleared_by_grasping_higher(tmp_path: Path) -> None:
-    # At the dining table a mug far from the edge (seed 110) puts the forearm under
-    # the reach over the table top: planned at the box centre, the sweep predicts
-    # it meeting the table; raising the grasp on the mug clears it.
+    # At the coffee table the stress ball of seed 104 puts the forearm under the
+    # reach over the table top: planned at the box centre, the sweep predicts it
+    # meeting the table; raising the grasp on the ball clears it.
     def plan_only(raise_steps: str) -> TrialRecord:
-        params = f"{{approaches: [sideways], raise_steps_m: {raise_steps}}}"
+        params = (
+            f"{{approaches: [sideways], raise_steps_m: {raise_steps}, "
+            "back_steps_m: []}"
+        )
         return _plan_only(
-            tmp_path, "dining_table", "mug", 110, f"      params: {params}\n"
+            tmp_path, "coffee_table", "stress_ball", 104, f"      params: {params}\n"
         )
 
     level = plan_only("[]")
@@ -221,3 +230,42 @@ def test_each_approach_grasps_its_representative_object_on_both_tables(
     assert record.referee.success, record.referee
     plan = record.grasp_plan
     assert plan is not None and plan["approach"] == approach, plan
+
+
+def test_the_swing_to_the_pregrasp_is_checked_and_passes_above_the_table(
+    tmp_path: Path,
+) -> None:
+    # The cup 0.28 m from the dining table's edge (seed 104) taken with the angled
+    # hand, whose pregrasp is level with the approach point: swung there directly
+    # from the alignment pose, the fingers sweep through the table's edge. The
+    # planner checks the swing and passes the arm raised first.
+    record = _trial("dining_table", "cup", 104, _only(tmp_path, "angled"))
+    assert record.succeeded, record.failure
+    plan = record.grasp_plan
+    assert plan is not None and plan["approach"] == "angled"
+    assert plan["swing"] == "the arm raised first"
+    assert record.referee.max_table_force_N in (None, 0.0)
+    # The same plan, the swing unchecked: the robot swings directly, and the
+    # hand meets the table's edge on the way.
+    tree = tmp_path / "swing_unchecked.yaml"
+    tree.write_text(
+        "name: swing_unchecked\n"
+        "root:\n"
+        "  sequence: s\n"
+        "  memory: true\n"
+        "  children:\n"
+        "    - skill: detect\n"
+        "      params: {recentre: true, find_edge: true}\n"
+        "    - skill: align\n"
+        "    - skill: plan_grasp\n"
+        "      params: {approaches: [angled], swing_step_rad: 0.0}\n"
+        "    - skill: pregrasp\n"
+    )
+    direct = run_trial(
+        TrialRequest(task=tree, scene="dining_table", object="cup", seed=104)
+    )
+    assert direct.grasp_plan is not None and "swing" not in direct.grasp_plan
+    assert direct.failure is not None
+    assert direct.failure.node == "s/pregrasp", direct.failure
+    assert direct.failure.reason == "collision", direct.failure
+    assert (direct.referee.max_table_force_N or 0.0) > 10.0

@@ -30,10 +30,13 @@ PREGRASP = {
     "wrist_flex_joint": -1.545,
     "wrist_roll_joint": 0.0,
 }
-#: The preview and the simulation agree this well on the grasp point [m] ...
-POINT_TOL_M = 0.005
-#: ... and on the base's position [m] (the base is what the old per-waypoint
-#: check got wrong by 1-3 cm).
+#: The preview and the simulation agree this well on the grasp point along the
+#: way (the simulated servos lag their commands: 5.5 mm at most on this move) [m],
+POINT_TOL_M = 0.01
+#: ... at the end [m] (measured 0.3 mm) ...
+END_TOL_M = 0.002
+#: ... and on the base's travel [m] (measured 0.2 mm of 78 mm; the per-waypoint
+#: reach check the planner used before put the base 1-3 cm off).
 BASE_TOL_M = 0.005
 
 
@@ -59,7 +62,7 @@ def test_joint_rates_are_clipped_and_stopped_at_the_limits(robot) -> None:
     model.advance()
     roll, lift = model.joint_positions(["arm_roll_joint", "arm_lift_joint"])
     assert roll == pytest.approx(vmax * 0.01)
-    low, high = hsr.joint_limits("arm_lift_joint")
+    _low, high = hsr.joint_limits("arm_lift_joint")
     assert lift <= high
     assert "arm_lift_joint" in model.pushed or lift < high
     for _ in range(50):
@@ -91,15 +94,20 @@ def test_the_preview_matches_the_simulated_robot_base_included(robot) -> None:
         hsr.command_joint_positions(PREGRASP)
         sim.advance(3.0)
         here = server.grasp_point_world()
-        # 25 cm forward: the arm stretches and the base joins (eqs. 3-5).
+        # 40 cm forward: the arm stretches and the base joins (eqs. 3-5).
         goal = FollowMotionGoal(
             motion=LinearMotion(),
-            goal_world=here + np.array([0.25, 0.0, -0.02]),
-            duration_s=4.0,
+            goal_world=here + np.array([0.40, 0.0, -0.05]),
+            duration_s=5.0,
+            use_base=True,
         )
         kin = server.kinematics
         positions = dict(
-            zip(kin.joint_names, hsr.joint_positions(kin.joint_names).tolist())
+            zip(
+                kin.joint_names,
+                hsr.joint_positions(kin.joint_names).tolist(),
+                strict=True,
+            )
         )
         preview = preview_follow(
             copy.deepcopy(goal),
@@ -127,6 +135,8 @@ def test_the_preview_matches_the_simulated_robot_base_included(robot) -> None:
             for k in range(n)
         )
         assert gap < POINT_TOL_M
+        end_gap = float(np.linalg.norm(executed[-1] - preview.grasp_points[-1]))
+        assert end_gap < END_TOL_M
         for j in ARM_JOINTS:
             assert math.isclose(
                 end[j], float(hsr.joint_positions([j])[0]), abs_tol=0.01
