@@ -654,7 +654,7 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
                     base_world=scope["base_goal"],
                     primitive=primitive,
                     path_world=scope["waypoints"],
-                    pregrasp_via=scope.get("vias", ()),
+                    pregrasp_via=scope["vias"],
                 )
             return (
                 ApproachPrediction(
@@ -668,7 +668,9 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
                 made,
             )
 
-        scope: dict[str, Any] = {}
+        # The surface's via until the swing check chooses (a plan that fails
+        # before it is still run so with ``enforce: false``).
+        scope: dict[str, Any] = {"vias": self._surface_vias(surface)}
 
         # 2. The pregrasp: arm only, the base where alignment left it.
         now = dict(hsr.joint_state().positions)
@@ -788,10 +790,10 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         checked += [(1, len(previews[1].states) - 1)]
         for part, k in checked:
             preview = previews[part]
-            at = preview.positions(k)
+            there = preview.positions(k)
             share = 100.0 * (part * n_primitive + k) / (total - 1)
             point = preview.grasp_points[k]
-            pinned = self._at_limit(at)
+            pinned = self._at_limit(there)
             if pinned is not None:
                 return fail(
                     FailureReason.UNREACHABLE,
@@ -802,7 +804,7 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
             # fitted box is a hull (a bowl's hollow, the space around a handle), so
             # only the primitive's part of the path is checked against it.
             skip = [f"{g}/object" for g in geoms] if part == 1 else []
-            for c in self._collision.clearances(at, obstacles, skip=skip):
+            for c in self._collision.clearances(there, obstacles, skip=skip):
                 margin = (
                     p.table_margin_m if c.obstacle == "table" else p.object_margin_m
                 )
@@ -915,12 +917,8 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
             when a swing is clear).
         """
         p = self.params
-        name = p.low_via if surface == "low" else p.high_via
         hsr = self.robot.hsr
-        first: tuple[tuple[str, Mapping[str, float]], ...] = ()
-        if name is not None:
-            via = hsr.configuration(name)
-            first = ((name, {j: float(via[j]) for j in ARM_JOINTS}),)
+        first = self._surface_vias(surface)
         if p.swing_step_rad <= 0.0:
             return first, "", None
         hit = self._segment_hit(here, moved, obstacles)
@@ -967,6 +965,16 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
                 return vias, change, None
             met = met or found
         return first, "", met
+
+    def _surface_vias(
+        self, surface: str
+    ) -> tuple[tuple[str, Mapping[str, float]], ...]:
+        """The surface's via (``high_via``, ``low_via``) with its arm positions."""
+        name = self.params.low_via if surface == "low" else self.params.high_via
+        if name is None:
+            return ()
+        via = self.robot.hsr.configuration(name)
+        return ((name, {j: float(via[j]) for j in ARM_JOINTS}),)
 
     def _segment_hit(
         self,

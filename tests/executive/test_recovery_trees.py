@@ -117,7 +117,6 @@ def test_a_too_far_first_estimate_is_refused_and_replanned() -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.slow
 def test_a_grip_that_re_seats_is_kept_not_dropped() -> None:
     # The coffee table's mug (seed 101): as its handle leaves the palm the grip
     # re-seats 18 mm narrower than it settled, a slip to object_held. The slip
@@ -142,8 +141,6 @@ def test_after_a_felt_collision_the_planner_keeps_clear_of_the_spot(
     # The invisible shelf stops the sideways hand (a wrist-force collision);
     # the collision recovery plans again with a cube around where the hand
     # felt it, so the sideways path through the shelf is refused before moving.
-    # (With every approach, the recovery takes the angled one, whose swing to its
-    # pregrasp meets the shelf elsewhere: the xfail below.)
     # grasp_adaptive.yaml and its recoveries, every planner planning sideways only
     task = tasks_planning(tmp_path, ["sideways"]) / ADAPTIVE.name
     record = _trial("dining_table_glass_shelf", "cup", 102, Faults(), task=task)
@@ -157,16 +154,14 @@ def test_after_a_felt_collision_the_planner_keeps_clear_of_the_spot(
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    strict=True,
-    reason="not recovered: with the felt obstacle the collision recovery takes "
-    "the angled approach, and its swing to the pregrasp (a joint-space move the "
-    "planner does not check) meets the invisible shelf away from the felt spot "
-    "(47-49 N, twice); then no approach is feasible",
-)
 def test_an_invisible_shelf_under_the_path_is_a_collision_recovered() -> None:
+    # The sideways hand meets the invisible shelf; the collision recovery plans
+    # again with the felt spot as an obstacle and takes an approach with more
+    # clearance, whose swing to its pregrasp the planner checks (unchecked, the
+    # angled hand's swing met the shelf away from the felt spot at 47-53 N).
     record = _trial("dining_table_glass_shelf", "cup", 102, Faults())
     _assert_recovered(record, FailureReason.COLLISION, "regrasp_clear")
+    assert record.referee.max_table_force_N < 45.0
 
 
 @pytest.mark.slow
