@@ -5,7 +5,7 @@ grasp approach: one primitive, two skills) brings the object above the place
 point; a straight move lowers it until it is where it was when picked up (its
 bottom on the surface, if the grip has not moved), or ``release_height_m`` above
 that; the gripper checks it still holds the object (else ``slip``), then opens;
-the hand withdraws straight back along the approach axis (the base may join),
+the base backs away straight along the approach axis, the arm as it is,
 and after a drop comes back down to where it carried the object; the head looks
 at the place point and perception checks, from the camera alone, that an object
 stands there with the extents it had when it was picked up. Nothing there, or
@@ -52,7 +52,7 @@ from world.perception import (
     point_cloud,
 )
 from world.robot.names import HEAD_JOINTS
-from world.wholebody.goals import FollowMotionGoal
+from world.wholebody.goals import BasePoseGoal, FollowMotionGoal
 
 __all__ = ("Place", "PlaceParams", "crop_to_place", "standing_problem")
 
@@ -92,10 +92,9 @@ class PlaceParams:
             release [N].
         release_s: time for the gripper to open [s].
         open_width_m: opening to release [m].
-        withdraw_m: the hand backs away this far along the approach axis [m];
-            more than ``view_radius_m`` plus the fingers' reach past the grasp
-            point, so the hand is out of the checked disc.
-        withdraw_s: duration of the withdrawal [s].
+        withdraw_m: the base, and the hand with it, backs away this far along
+            the approach axis [m]; more than ``view_radius_m`` plus the fingers'
+            reach past the grasp point, so the hand is out of the checked disc.
         view_radius_m: the check looks at points this close (horizontally) to
             the place point [m].
         max_offset_m: the object must stand this close (horizontally) to the
@@ -119,7 +118,6 @@ class PlaceParams:
     release_s: float = 1.0
     open_width_m: float = 0.135
     withdraw_m: float = 0.20
-    withdraw_s: float = 2.5
     view_radius_m: float = 0.15
     max_offset_m: float = 0.10
     size_tolerance: float = 0.25
@@ -307,15 +305,14 @@ class Place(SequencedSkill[PlaceParams]):
             )
             return None if problem is None else f"before release: {problem}"
 
-        def withdraw() -> FollowMotionGoal:
-            here = robot.server.grasp_point_world()
-            return straight_move(
-                here + p.withdraw_m * back_dir,
-                duration_s=p.withdraw_s,
-                orientation_world=orientation,
-                tolerance_m=p.tolerance_m,
-                use_base=True,
-            )
+        def withdraw() -> BasePoseGoal:
+            # The base backs away, the arm as it is: withdrawn with the arm, the
+            # hand comes back towards the body, and from the low table's place
+            # the shoulder stalled at its upright limit 7 cm short (the base
+            # joins the arm only when it is stretched).
+            pose = hsr.base_pose()
+            x, y = np.array([pose.x_m, pose.y_m]) + p.withdraw_m * back_dir[:2]
+            return BasePoseGoal(x_m=float(x), y_m=float(y), yaw_rad=pose.yaw_rad)
 
         def down_again() -> FollowMotionGoal:
             # After a drop, back to the height the object was carried at: a hand

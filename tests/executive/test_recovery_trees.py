@@ -106,13 +106,16 @@ def test_an_object_slipping_from_the_gripper_is_picked_up_again() -> None:
 
 @pytest.mark.slow
 def test_a_too_far_first_estimate_is_refused_and_replanned() -> None:
-    # 15 cm too far: plan_grasp finds the path out of the arm's reach and refuses
-    # before moving; the realign recovery detects again and grasps. (A 6 cm too
-    # low estimate no longer fails: the grasp point stays 3 cm above the
+    # 20 cm too far: plan_grasp predicts the arm meeting the table top on the far
+    # reach, for every approach, and refuses before moving; the realign recovery
+    # detects again and grasps. (15 cm too far, this test's offset before the
+    # base could stand 0.33 m from the edge, is now within reach, and the hand
+    # meets the box on the way in: a collision recovered by regrasp_clear. A 6 cm
+    # too low estimate no longer fails: the grasp point stays 3 cm above the
     # detected table top.)
-    faults = Faults(pose_offset_m=(0.15, 0.0, 0.0), pose_offset_detections=1)
+    faults = Faults(pose_offset_m=(0.20, 0.0, 0.0), pose_offset_detections=1)
     record = _trial("dining_table", "noodle_box", 102, faults)
-    _assert_recovered(record, FailureReason.UNREACHABLE, "realign")
+    _assert_recovered(record, FailureReason.PREDICTED_COLLISION, "realign")
     assert record.referee.max_table_force_N < 5.0
 
 
@@ -155,13 +158,14 @@ def test_after_a_felt_collision_the_planner_keeps_clear_of_the_spot(
 
 @pytest.mark.slow
 def test_an_invisible_shelf_under_the_path_is_a_collision_recovered() -> None:
-    # The sideways hand meets the invisible shelf; the collision recovery plans
-    # again with the felt spot as an obstacle and takes an approach with more
-    # clearance, whose swing to its pregrasp the planner checks (unchecked, the
-    # angled hand's swing met the shelf away from the felt spot at 47-53 N).
-    record = _trial("dining_table_glass_shelf", "cup", 102, Faults())
+    # The mug grasped behind the invisible shelf meets it as the hand backs away
+    # (a wrist-force collision); the collision recovery eases off, plans again
+    # with the felt spot as an obstacle and takes an approach with more clearance,
+    # whose swing to its pregrasp the planner checks (unchecked, the angled
+    # hand's swing met the shelf away from the felt spot at 53 N).
+    record = _trial("dining_table_glass_shelf", "mug", 102, Faults())
     _assert_recovered(record, FailureReason.COLLISION, "regrasp_clear")
-    assert record.referee.max_table_force_N < 45.0
+    assert record.referee.max_table_force_N < 45.0  # no strong collision
 
 
 @pytest.mark.slow
