@@ -217,9 +217,9 @@ class PlanGraspParams:
     __pydantic_config__ = SPEC_CONFIG
     approaches: tuple[str, ...] = (
         "sideways",
+        "sideways_wall_tilted",
         "sideways_wall",
         "sideways_tilted",
-        "sideways_wall_tilted",
         "angled",
         "top_down",
     )

@@ -28,7 +28,7 @@ root:
     - skill: align
     - skill: plan_grasp
       params:
-        approaches: [sideways, sideways_wall, sideways_tilted, sideways_wall_tilted, angled, top_down]   # in order of preference
+        approaches: [sideways, sideways_wall_tilted, sideways_wall, sideways_tilted, angled, top_down]   # in order of preference
         enforce: "{enforce}"
     - skill: pregrasp
     - skill: grasp

@@ -18,7 +18,7 @@ from tests.skills.fakes import make_context
 
 #: The approaches every shipped planner lists, in order of preference.
 SHIPPED_APPROACHES = (
-    "approaches: [sideways, sideways_wall, sideways_tilted, sideways_wall_tilted, "
+    "approaches: [sideways, sideways_wall_tilted, sideways_wall, sideways_tilted, "
     "angled, top_down]"
 )
 

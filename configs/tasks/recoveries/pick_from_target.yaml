@@ -22,7 +22,7 @@ root:
       params: {reach_high_m: "{reach_high_m}", reach_low_m: "{reach_low_m}"}
     - skill: plan_grasp
       params:
-        approaches: [sideways, sideways_wall, sideways_tilted, sideways_wall_tilted, angled, top_down]
+        approaches: [sideways, sideways_wall_tilted, sideways_wall, sideways_tilted, angled, top_down]
         prefer_untried: "{prefer_untried}"
         table_margin_m: "{table_margin_m}"
         object_margin_m: "{object_margin_m}"
