@@ -6,18 +6,23 @@ without moving anything:
 
 1. its grasp orientation, grasp point and approach point (the grasp point moved
    back along the approach axis by the approach's offset);
-2. a pregrasp computed for it: the arm configuration, found by the whole-body
-   server's reach check, that puts the hand the approach's ``pregrasp_back_m``
-   behind and ``pregrasp_up_m`` above the approach point in its orientation (the
-   approach's hand-written ``pregrasp`` only when none is found);
-3. its primitive rolled out from there to the approach point, in the base frame as
-   the server will step it, then the straight move to the grasp point;
-4. the whole-body kinematics along that path (the reach check, waypoint by
-   waypoint, the base free to join): a waypoint it cannot reach is ``unreachable``;
-5. the sweep of every robot collision geom (:class:`world.robot.RobotCollision`)
-   along the path against the perceived table top (a slab from the seen near edge)
-   and the object's fitted box: a clearance below the margin is a
-   ``predicted_collision``, naming the geom, the obstacle and where on the path.
+2. the base placed so the arm reaches the approach point, and a pregrasp
+   computed there: the arm configuration, found by the whole-body server's reach
+   check, that puts the hand the approach's ``pregrasp_back_m`` behind and
+   ``pregrasp_up_m`` above the approach point in its orientation (the approach's
+   hand-written ``pregrasp`` only when none is found);
+3. the goals ``grasp`` will send, its primitive from there to the approach point
+   and the straight move to the grasp point, run by the server's own follow
+   executor on the kinematic model (:mod:`world.wholebody.preview`): a goal it
+   does not reach, or a path holding the lift or the shoulder at a limit, is
+   ``unreachable``;
+4. the sweep of every robot collision geom (:class:`world.robot.RobotCollision`)
+   along that path against the perceived table top (a slab from the seen near
+   edge) and the object's fitted box: a clearance below the margin is a
+   ``predicted_collision``, naming the geom, the obstacle and where on the path;
+5. the closing fingers against the table, and the swing to the pregrasp (the base
+   drive, then the joint move through the surface's via; through the arm raised
+   first, or down onto the pregrasp from above, when it meets an obstacle).
 
 The approaches are ranked (feasible first, in the order given, then by clearance)
 and the first feasible one is written to the blackboard as a :class:`GraspPlan`
@@ -143,7 +148,7 @@ class PlanGraspParams:
             34 N (stress ball, seed 104 of ``table1_approaches``).
         orientation_tolerance_deg: the pregrasp must hold the approach's
             orientation this well [deg].
-        tolerance_m: reach tolerance of the pregrasp and the waypoints [m].
+        tolerance_m: reach tolerance of the pregrasp and of the previewed goals [m].
         open_width_m: the finger opening on the approach, as ``grasp`` opens [m].
         limit_margin: a waypoint that needs the lift within this share of its
             range of a limit is unreachable: the servo would push on its stop [-].
