@@ -7,14 +7,16 @@ tick (STYLE principle 9).
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
 import numpy as np
 
 from primitives import PrimitiveLibrary
-from skills.errors import SkillSetupError
+from skills.errors import SkillInputError, SkillSetupError
 from world import HSR, HSRKinematics
+from world.errors import UnknownNameError
 from world.perception import Perception
 from world.wholebody.server import WholeBodyServer
 
@@ -49,6 +51,25 @@ class RobotHandles:
     perception: Perception
     library: PrimitiveLibrary
     kinematics: HSRKinematics
+
+    def check_configurations(self, node: str, names: Iterable[str | None]) -> None:
+        """Raise for the first of ``names`` the robot file does not define.
+
+        Args:
+            node: the skill node asking (named in the error).
+            names: configuration names; ``None`` entries (an unset option) are
+                skipped.
+
+        Raises:
+            SkillInputError: an unknown name, with the valid ones.
+        """
+        for name in names:
+            if name is None:
+                continue
+            try:
+                self.hsr.configuration(name)
+            except UnknownNameError as exc:
+                raise SkillInputError(node, exc) from exc
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)

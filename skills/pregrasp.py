@@ -18,14 +18,12 @@ from types import MappingProxyType
 
 from common import SPEC_CONFIG
 from skills.context import RobotHandles
-from skills.errors import SkillInputError
 from skills.keys import GRASP_PLAN, TARGET_POSE
 from skills.plan_grasp import current_plan
 from skills.sequenced import SequencedSkill
 from skills.steps import GoalStep, Step
 from skills.surface import SurfaceChoice, target_surface
 from skills.target import Target
-from world.errors import UnknownNameError
 from world.wholebody.goals import ArmConfigurationGoal, BasePoseGoal
 
 __all__ = ("Pregrasp", "PregraspParams")
@@ -68,13 +66,7 @@ class Pregrasp(SequencedSkill[PregraspParams]):
     def on_robot_setup(self, robot: RobotHandles) -> None:
         """Check the configurations exist in the robot file."""
         p = self.params
-        for name in (p.high, p.low, p.high_via, p.low_via):
-            if name is None:
-                continue
-            try:
-                robot.hsr.configuration(name)
-            except UnknownNameError as exc:
-                raise SkillInputError(self.name, exc) from exc
+        robot.check_configurations(self.name, (p.high, p.low, p.high_via, p.low_via))
 
     def plan(self) -> Sequence[Step]:
         """The planned approach's pregrasp, else the target's surface class's."""

@@ -16,11 +16,9 @@ import numpy as np
 
 from common import SPEC_CONFIG
 from skills.context import RobotHandles
-from skills.errors import SkillInputError
 from skills.hand_motion import straight_move
 from skills.sequenced import SequencedSkill
 from skills.steps import GoalStep, Step
-from world.errors import UnknownNameError
 from world.rotations import rotation_z
 from world.wholebody.goals import ArmConfigurationGoal, BasePoseGoal, FollowMotionGoal
 
@@ -55,10 +53,7 @@ class Retreat(SequencedSkill[RetreatParams]):
 
     def on_robot_setup(self, robot: RobotHandles) -> None:
         """Check the final configuration exists."""
-        try:
-            robot.hsr.configuration(self.params.configuration)
-        except UnknownNameError as exc:
-            raise SkillInputError(self.name, exc) from exc
+        robot.check_configurations(self.name, (self.params.configuration,))
 
     def plan(self) -> Sequence[Step]:
         """The moves, each built from the robot's state when it starts."""
