@@ -65,13 +65,11 @@ from skills.skill import Skill
 from skills.steps import Step, StepStatus
 from skills.surface import target_surface
 from skills.target import Target
-from world.errors import UnknownNameError
 from world.perception import Detection
 from world.robot.collision import Clearance, Obstacle, RobotCollision, box_obstacle
 from world.robot.names import ARM_JOINTS, BASE_JOINTS, GRASP_SITE, GRIPPER_JOINT
 from world.rotations import rotation_error
 from world.wholebody.goals import FollowMotionGoal, MotionOutcome
-from world.wholebody.preview import MotionPreview, preview_follow
 
 __all__ = (
     "ApproachPrediction",
@@ -472,13 +470,8 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
                     raise SkillSetupError(
                         self.name, f"approach {spec.name}: {exc}"
                     ) from exc
-        for via in (self.params.high_via, self.params.low_via, self.params.swing_via):
-            if via is None:
-                continue
-            try:
-                robot.hsr.configuration(via)
-            except UnknownNameError as exc:
-                raise SkillInputError(self.name, exc) from exc
+        p = self.params
+        robot.check_configurations(self.name, (p.high_via, p.low_via, p.swing_via))
         self._collision = RobotCollision(robot.kinematics)
         self.last_ranking: tuple[ApproachPrediction, ...] = ()
 
@@ -741,7 +734,7 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         previews = []
         state = dict(start_positions)
         for goal in (approach_goal, insert_goal):
-            preview = self._preview(goal, state)
+            preview = self.robot.server.preview(goal, state)
             previews.append(preview)
             state = preview.positions(len(preview.states) - 1)
             if preview.outcome is not MotionOutcome.SUCCEEDED:
@@ -1005,21 +998,6 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
                 if c.distance_m < p.swing_margin_m:
                     return c, 100.0 * s
         return None
-
-    def _preview(
-        self, goal: FollowMotionGoal, positions: Mapping[str, float]
-    ) -> MotionPreview:
-        """``goal`` from ``positions`` as the server would run it, on the model."""
-        hsr, server = self.robot.hsr, self.robot.server
-        limits = {j: hsr.joint_limits(j) for j in ARM_JOINTS}
-        return preview_follow(
-            goal,
-            positions,
-            spec=hsr.spec,
-            limits=limits,
-            params=server.params,
-            kinematics=self.robot.kinematics,
-        )
 
     def _place_base(
         self,

@@ -22,6 +22,7 @@ import numpy as np
 import pytest
 
 import world.wholebody.server as server_module
+from tests.world.test_wholebody import PREGRASP  # the server tests' pregrasp
 from world import HSR, HSRKinematics, Sim
 from world.errors import WorldError
 from world.robot.names import ARM_JOINTS, BASE_JOINTS
@@ -50,14 +51,6 @@ from world.wholebody.stall import StallDetector
 TRAVEL_TOL_M = 1e-12
 #: A base goal driven by its executor alone ends this close (its own tolerance).
 BASE_GOAL_TOL_M = 0.01
-#: Arm configuration of the server tests (tests/world/test_wholebody.py).
-PREGRASP = {
-    "arm_lift_joint": 0.186,
-    "arm_flex_joint": -0.025,
-    "arm_roll_joint": 0.0,
-    "wrist_flex_joint": -1.545,
-    "wrist_roll_joint": 0.0,
-}
 EXECUTOR_MODULES = (
     "executor",
     "context",

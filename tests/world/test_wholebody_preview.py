@@ -15,21 +15,14 @@ from collections.abc import Iterator
 import numpy as np
 import pytest
 
+from tests.world.test_wholebody import PREGRASP  # the server tests' pregrasp
 from world import HSR, HSRKinematics, Sim
 from world.robot.names import ARM_JOINTS, BASE_JOINTS
 from world.wholebody.goals import FollowMotionGoal, MotionOutcome
 from world.wholebody.linear_motion import LinearMotion
-from world.wholebody.preview import KinematicRobot, preview_follow
+from world.wholebody.preview import KinematicRobot
 from world.wholebody.server import WholeBodyServer
 
-#: The arm configuration the moves start from (tests/world/test_wholebody.py).
-PREGRASP = {
-    "arm_lift_joint": 0.186,
-    "arm_flex_joint": -0.025,
-    "arm_roll_joint": 0.0,
-    "wrist_flex_joint": -1.545,
-    "wrist_roll_joint": 0.0,
-}
 #: The preview and the simulation agree this well on the grasp point along the
 #: way (the simulated servos lag their commands: 5.5 mm at most on this move) [m],
 POINT_TOL_M = 0.01
@@ -109,14 +102,7 @@ def test_the_preview_matches_the_simulated_robot_base_included(robot) -> None:
                 strict=True,
             )
         )
-        preview = preview_follow(
-            copy.deepcopy(goal),
-            positions,
-            spec=hsr.spec,
-            limits={j: hsr.joint_limits(j) for j in ARM_JOINTS},
-            params=server.params,
-            kinematics=kin,
-        )
+        preview = server.preview(copy.deepcopy(goal), positions)
         assert preview.outcome is MotionOutcome.SUCCEEDED, preview.message
         x0 = hsr.base_pose().x_m
         server.send_goal(goal)

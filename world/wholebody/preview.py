@@ -21,22 +21,26 @@ lag), which the planner's margins must cover.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
-from world.robot.kinematics import HSRKinematics
-from world.robot.names import BASE_JOINTS
+from world.robot.names import BASE_JOINTS, GRASP_SITE
 from world.robot.readings import BasePose
-from world.robot.spec import RobotSpec
 from world.wholebody.context import ExecutorContext
 from world.wholebody.executor import Finish
 from world.wholebody.follow import FollowMotionExecutor
 from world.wholebody.goals import FollowMotionGoal, MotionFeedback, MotionOutcome
-from world.wholebody.params import WholeBodyParams
+
+if TYPE_CHECKING:
+    # Type-only: at run time it would close an import cycle (the robot's spec
+    # imports world.wholebody.params, whose package imports the server, and this).
+    from world.robot.spec import RobotSpec
 
 __all__ = ("KinematicRobot", "MotionPreview", "preview_follow")
 
@@ -209,29 +213,29 @@ def preview_follow(
     goal: FollowMotionGoal,
     positions: Mapping[str, float],
     *,
-    spec: RobotSpec,
-    limits: Mapping[str, tuple[float, float]],
-    params: WholeBodyParams,
-    kinematics: HSRKinematics,
+    context: ExecutorContext,
 ) -> MotionPreview:
-    """Run ``goal`` from ``positions`` with the server's follow executor, on the model.
+    """Run ``goal`` from ``positions`` with the follow executor, on the model.
 
     Args:
         goal: the goal as it would be sent (its motion is stepped here: send a
             fresh one to the server).
         positions: the joint positions at the goal's start, by name.
-        spec: the robot file.
-        limits: the arm and head joints' position limits [m or rad].
-        params: the server's control parameters.
-        kinematics: the robot's model.
+        context: the server's executor context (its model, parameters, solver
+            and reach check); its robot is replaced by a :class:`KinematicRobot`.
 
     Returns:
         The outcome and the configurations on the way.
     """
+    kinematics = context.kinematics
     robot = KinematicRobot(
-        spec, kinematics.joint_names, positions, params.period_s, limits
+        context.hsr.spec,
+        kinematics.joint_names,
+        positions,
+        context.params.period_s,
+        context.joint_limits,
     )
-    context = ExecutorContext.for_robot(robot, params, kinematics)  # type: ignore[arg-type]
+    context = dataclasses.replace(context, hsr=robot)  # type: ignore[arg-type]
     feedback: list[MotionFeedback] = []
     executor = FollowMotionExecutor(context, goal, feedback)
     names = kinematics.joint_names
@@ -247,9 +251,7 @@ def preview_follow(
     array = np.array(states)
     points = np.array(
         [
-            kinematics.placement("grasp_point", kinematics.configuration_vector(s))[
-                :3, 3
-            ]
+            kinematics.placement(GRASP_SITE, kinematics.configuration_vector(s))[:3, 3]
             for s in array
         ]
     )

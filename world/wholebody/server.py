@@ -45,6 +45,7 @@ from world.wholebody.goals import (
     MotionResult,
 )
 from world.wholebody.params import WholeBodyParams
+from world.wholebody.preview import MotionPreview, preview_follow
 from world.wholebody.reach import ReachCheck
 from world.wholebody.safety import EaseOff, PoseHistory, SafetyMonitor
 
@@ -135,6 +136,17 @@ class WholeBodyServer:
     def reach_check(self) -> ReachCheck:
         """The reach check that refuses follow-motion goals before they start."""
         return self._context.reach
+
+    def preview(
+        self, goal: FollowMotionGoal, positions: Mapping[str, float]
+    ) -> MotionPreview:
+        """What this server would do with ``goal`` from ``positions``, on the model.
+
+        The follow executor with the server's own model, parameters and solver,
+        driving a :class:`~world.wholebody.preview.KinematicRobot` (no physics);
+        nothing moves (:func:`~world.wholebody.preview.preview_follow`).
+        """
+        return preview_follow(goal, positions, context=self._context)
 
     @property
     def state(self) -> GoalState:
