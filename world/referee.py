@@ -15,10 +15,14 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from world.robot.names import CAMERA_NAME
+from world.robot.names import CAMERA_NAME, ROBOT_ROOT
 from world.sim import Sim
 
-__all__ = ("ObjectContacts", "Referee", "RefereeReport")
+__all__ = ("ObjectContacts", "ObjectState", "Referee", "RefereeReport")
+
+#: An object rests on a surface when its lowest point is within this of the top
+#: [m] (and it stands over the top).
+_ON_SURFACE_TOL_M = 0.02
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -58,6 +62,27 @@ class RefereeReport:
     max_robot_environment_force_N: float
 
 
+@dataclass(frozen=True, slots=True, kw_only=True)
+class ObjectState:
+    """Where one object of the scene is now (ground truth).
+
+    Attributes:
+        body: the object's body.
+        position_m: its body position (3,) [m].
+        up_z: the z component of its up axis (1: upright).
+        surface: the surface it rests on (its lowest point within 2 cm of the
+            top, over the top), ``"floor"`` below 2 cm, else ``None`` (held, or
+            on another object).
+        touches_robot: any robot link touches it.
+    """
+
+    body: str
+    position_m: tuple[float, float, float]
+    up_z: float
+    surface: str | None
+    touches_robot: bool
+
+
 class Referee:
     """Ground truth of one Sim; registers itself to observe every physics step.
 
@@ -89,8 +114,26 @@ class Referee:
         self._robot = ix.sensor_slice(names.object_robot)
         # First force component of each net-force contact sensor (after "found").
         self._robot_table = ix.sensor_slice(names.robot_table).start + 1
-        others = [names.robot_floor, *names.robot_obstacles]
+        others = [names.robot_floor, *names.robot_obstacles, *names.robot_furniture]
         self._robot_env = [ix.sensor_slice(n).start + 1 for n in others]
+        self._base = ix.sensor_slice(names.base_environment).start + 1
+        scene = sim.scene
+        self._surfaces = scene.scene.surfaces()
+        self._object_bodies = (
+            scene.object_body,
+            *(o.body for o in scene.room_objects),
+        )
+        self._geoms_by_body = {
+            name: np.array(
+                [
+                    g
+                    for g in range(sim.model.ngeom)
+                    if sim.model.geom_bodyid[g] == ix.body_id(name)
+                ]
+            )
+            for name in self._object_bodies
+        }
+        self._robot_bodies = frozenset(ix.subtree_body_ids(ROBOT_ROOT))
         self.reset()
         sim.add_controller(self)
         sim.add_reset_hook(self.reset)
@@ -104,13 +147,25 @@ class Referee:
         """Forget the force maxima (called after every Sim reset)."""
         self._max_table = 0.0
         self._max_env = 0.0
+        self._max_base = 0.0
+        self._base_contacts = 0
+        self._base_touching = False
+        self._first_base_contact_s: float | None = None
 
     def update(self, time_s: float) -> None:
         """Record the contact forces of this step."""
-        del time_s
         table, env = self._forces()
         self._max_table = max(self._max_table, table)
         self._max_env = max(self._max_env, env)
+        s, i = self._sim.data.sensordata, self._base
+        base = math.sqrt(s[i] * s[i] + s[i + 1] * s[i + 1] + s[i + 2] * s[i + 2])
+        touching = s[i - 1] > 0
+        if touching and not self._base_touching:
+            self._base_contacts += 1
+            if self._first_base_contact_s is None:
+                self._first_base_contact_s = time_s
+        self._base_touching = bool(touching)
+        self._max_base = max(self._max_base, base)
 
     def _forces(self) -> tuple[float, float]:
         """Robot-table and largest robot-environment net contact force now [N]."""
@@ -142,6 +197,64 @@ class Referee:
     def max_robot_environment_force_N(self) -> float:
         """Largest robot contact force against table, floor or obstacles [N]."""
         return self._max_env
+
+    @property
+    def base_contacts(self) -> int:
+        """Times the base's own geoms came into contact with anything [-].
+
+        The HSR's base touches nothing in normal use (its wheels are not
+        simulated): each contact is a navigation collision.
+        """
+        return self._base_contacts
+
+    @property
+    def max_base_contact_force_N(self) -> float:
+        """Largest net contact force on the base's own geoms since the reset [N]."""
+        return self._max_base
+
+    @property
+    def first_base_contact_s(self) -> float | None:
+        """Sim time of the first base contact, or ``None``."""
+        return self._first_base_contact_s
+
+    def objects(self) -> tuple[ObjectState, ...]:
+        """Every object of the scene (the trial's first), where it is now."""
+        return tuple(self._object_state(b) for b in self._object_bodies)
+
+    def _object_state(self, body: str) -> ObjectState:
+        d = self._sim.data
+        b = self._sim.index.body_id(body)
+        position = d.xpos[b]
+        low = self._lowest_point_z(self._geoms_by_body[body])
+        surface: str | None = None
+        if low < _ON_SURFACE_TOL_M:
+            surface = "floor"
+        else:
+            for name, frame in self._surfaces.items():
+                if abs(low - frame.top_height_m) < _ON_SURFACE_TOL_M and (
+                    frame.contains_xy(position[:2])
+                ):
+                    surface = name
+                    break
+        touches = False
+        geoms = set(self._geoms_by_body[body].tolist())
+        model = self._sim.model
+        for k in range(d.ncon):
+            c = d.contact[k]
+            if c.geom1 in geoms or c.geom2 in geoms:
+                other = c.geom2 if c.geom1 in geoms else c.geom1
+                if int(model.geom_bodyid[other]) in self._robot_bodies:
+                    touches = True
+                    break
+        if touches:
+            surface = None  # held or pushed: it does not rest on its own
+        return ObjectState(
+            body=body,
+            position_m=(float(position[0]), float(position[1]), float(position[2])),
+            up_z=float(d.xmat[b][8]),
+            surface=surface,
+            touches_robot=touches,
+        )
 
     def object_pose(self) -> NDArray[np.float64]:
         """``T_world_object`` of the object's body (origin at its bottom), (4, 4)."""
@@ -196,10 +309,10 @@ class Referee:
         is_geom = seg[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM)
         return np.asarray(is_geom & np.isin(seg[..., 0], self._geoms))
 
-    def _lowest_point_z(self) -> float:
+    def _lowest_point_z(self, geoms: NDArray[np.intp] | None = None) -> float:
         m, d = self._sim.model, self._sim.data
         low = math.inf
-        for g in self._geoms:
+        for g in self._geoms if geoms is None else geoms:
             R = d.geom_xmat[g].reshape(3, 3)
             size = m.geom_size[g]
             kind = m.geom_type[g]

@@ -41,7 +41,13 @@ from world.robot.names import (
 from world.robot.spec import RobotSpec, load_robot_spec
 from world.scene.compose import Scene, build_scene
 from world.scene.objects import ObjectSpec, load_object_spec
-from world.scene.placement import ObjectPlacement, placement_pose, sample_placement
+from world.scene.placement import (
+    ObjectPlacement,
+    RoomPlacement,
+    placement_pose,
+    sample_placement,
+    sample_room_placements,
+)
 from world.scene.spec import SceneSpec, load_scene_spec
 
 __all__ = ("Controller", "ResetInfo", "Sim")
@@ -78,12 +84,14 @@ class ResetInfo:
         placement: the object's placement in the table frame.
         attempts: poses sampled until one was free of interpenetration.
         object_position_m: the object's position after settling, (3,) [m].
+        room_placements: where a room's other objects were released.
     """
 
     seed: int | None
     placement: ObjectPlacement
     attempts: int
     object_position_m: NDArray[np.float64]
+    room_placements: tuple[RoomPlacement, ...] = ()
 
 
 @dataclass(slots=True)
@@ -111,7 +119,11 @@ class Sim:
         self._render = RenderPool(self._model)
         self._object_joint = f"{scene.object_body}_joint"
         self._object_geoms = self._geoms_of(
-            self._index.subtree_body_ids(scene.object_body)
+            tuple(
+                b
+                for name in (scene.object_body, *(o.body for o in scene.room_objects))
+                for b in self._index.subtree_body_ids(name)
+            )
         )
         self._robot_bodies = set(self._index.subtree_body_ids(ROBOT_ROOT))
         self._servo_acts = self._servo_activations()
@@ -287,9 +299,10 @@ class Sim:
             candidate = placement or sample_placement(rng, spec, self._scene.obj)
             mujoco.mj_resetData(m, d)
             self._put_robot_at_start()
-            self._put_object(candidate)
+            position = self._put_object(candidate)
+            room = self._put_room_objects(rng, position)
             mujoco.mj_forward(m, d)
-            if not self._object_penetrates():
+            if room is not None and not self._object_penetrates():
                 break
             if placement is not None or attempts >= spec.placement.max_attempts:
                 raise PlacementError(
@@ -309,6 +322,7 @@ class Sim:
             placement=candidate,
             attempts=attempts,
             object_position_m=d.qpos[adr : adr + 3].copy(),
+            room_placements=room or (),
         )
         self._last_reset = info
         for hook in tuple(self._reset_hooks):
@@ -383,7 +397,7 @@ class Sim:
         self._servo_ctrl_ids = np.array(ctrl_ids, dtype=int)
         return pairs
 
-    def _put_object(self, placement: ObjectPlacement) -> None:
+    def _put_object(self, placement: ObjectPlacement) -> NDArray[np.float64]:
         pos, quat = placement_pose(
             placement,
             self._scene.scene,
@@ -393,6 +407,42 @@ class Sim:
         adr = self._index.qpos_adr(self._object_joint)
         self._data.qpos[adr : adr + 3] = pos
         self._data.qpos[adr + 3 : adr + 7] = quat
+        return pos
+
+    def _put_room_objects(
+        self, rng: np.random.Generator, object_position: NDArray[np.float64]
+    ) -> tuple[RoomPlacement, ...] | None:
+        """Place a room's other objects clear of the trial's object (or ``None``)."""
+        objects = self._scene.room_objects
+        if not objects:
+            return ()
+        taken = [
+            (
+                float(object_position[0]),
+                float(object_position[1]),
+                self._scene.object_radius_m,
+            )
+        ]
+        placed = sample_room_placements(
+            rng,
+            self._scene.scene,
+            objects,
+            taken,
+            max_attempts=self._scene.scene.placement.max_attempts,
+        )
+        if placed is None:
+            return None
+        for p in placed:
+            adr = self._index.qpos_adr(f"{p.body}_joint")
+            self._data.qpos[adr : adr + 3] = p.position_world_m
+            half = 0.5 * p.yaw_rad
+            self._data.qpos[adr + 3 : adr + 7] = (
+                math.cos(half),
+                0.0,
+                0.0,
+                math.sin(half),
+            )
+        return placed
 
     def _geoms_of(self, bodies: tuple[int, ...]) -> frozenset[int]:
         return frozenset(

@@ -8,6 +8,7 @@ scene, the table, the object and the robot as one compiled model).
 from world.scene.compose import (
     OBJECT_SOLIMP,
     OBJECT_SOLREF_TIMESTEPS,
+    RoomObject,
     Scene,
     SensorNames,
     build_scene,
@@ -31,8 +32,10 @@ from world.scene.objects import (
 )
 from world.scene.placement import (
     ObjectPlacement,
+    RoomPlacement,
     placement_pose,
     sample_placement,
+    sample_room_placements,
 )
 from world.scene.shapes import (
     Primitive,
@@ -41,15 +44,20 @@ from world.scene.shapes import (
     primitive_volume_m3,
 )
 from world.scene.spec import (
+    FurnitureSpec,
     LightSpec,
     ObstacleSpec,
     OverviewCameraSpec,
     PhysicsSpec,
     PlacementRegionSpec,
+    PlaceSpec,
     RenderingSpec,
     RobotStartSpec,
+    RoomObjectSpec,
     SceneSpec,
+    SurfaceFrame,
     TableSpec,
+    WallsSpec,
     available_scenes,
     load_scene_spec,
 )
@@ -60,6 +68,7 @@ __all__ = (
     "BoxShape",
     "CupShape",
     "CylinderShape",
+    "FurnitureSpec",
     "LightSpec",
     "MugShape",
     "ObjectPlacement",
@@ -69,17 +78,23 @@ __all__ = (
     "OverviewCameraSpec",
     "PartSpec",
     "PhysicsSpec",
+    "PlaceSpec",
     "PlacementRegionSpec",
     "Primitive",
     "RenderingSpec",
     "RobotStartSpec",
+    "RoomObject",
+    "RoomObjectSpec",
+    "RoomPlacement",
     "Scene",
     "SceneSpec",
     "SensorNames",
     "ShapeSpec",
     "SphereShape",
+    "SurfaceFrame",
     "TableSpec",
     "TubeShape",
+    "WallsSpec",
     "available_objects",
     "available_scenes",
     "build_scene",
@@ -92,5 +107,6 @@ __all__ = (
     "placement_pose",
     "primitive_volume_m3",
     "sample_placement",
+    "sample_room_placements",
     "scene_mjcf",
 )

@@ -1,9 +1,10 @@
-"""Compose a room, a table, one object and the robot into one MuJoCo model.
+"""Compose a room, a table, the objects and the robot into one MuJoCo model.
 
 :func:`compose_spec` starts from the robot file (``world/assets/hsrb/hsrb.xml``),
 writes the robot file's servo gains into its actuators, then adds the floor, the
-lights, the table (and obstacles), the object, the overview camera and the contact
-sensors with :class:`mujoco.MjSpec`. :func:`build_scene` compiles it once; trials
+lights, the table (and obstacles), a room's furniture and walls, the trial's
+object and a room's other objects, the overview camera and the contact sensors
+with :class:`mujoco.MjSpec`. :func:`build_scene` compiles it once; trials
 then reset the same model (:class:`world.sim.Sim`).
 
 Contact parameters of the object (which wins every contact it is in, by geom
@@ -43,13 +44,14 @@ from world.scene.shapes import (
     lowest_point_m,
     primitive_volume_m3,
 )
-from world.scene.spec import SceneSpec
+from world.scene.spec import RoomObjectSpec, SceneSpec
 
 __all__ = (
     "OBJECT_SOLIMP",
     "OBJECT_SOLREF_TIMESTEPS",
     "SOFT_IMPEDANCE",
     "SOFT_OBJECT_SOLIMP",
+    "RoomObject",
     "Scene",
     "SensorNames",
     "build_scene",
@@ -79,6 +81,9 @@ SOFT_OBJECT_SOLIMP: tuple[float, float, float, float, float] = (
     0.5,
     2.0,
 )
+#: The base's own body: its geoms (the bumper ring, the laser housing) touching
+#: anything is a navigation collision.
+BASE_BODY = "base_link"
 #: Contact bits (docs/world.md): static environment and objects collide with all.
 _ENV_CONTYPE = 1
 _ENV_CONAFFINITY = 1
@@ -123,6 +128,10 @@ class SensorNames:
         object_robot: the object against any robot link.
         bumper: the base's bumper ring (``base_disc``) against anything: what
             the HSR's base bumpers sense.
+        robot_furniture: the whole robot against each piece of furniture (and
+            the walls), in the scene's order.
+        base_environment: the base's own geoms (``base_link``) against
+            anything: the referee's navigation collisions.
     """
 
     robot_table: str = "robot_table_contact"
@@ -136,6 +145,27 @@ class SensorNames:
     object_right_finger: str = "object_hand_r_contact"
     object_robot: str = "object_robot_contact"
     bumper: str = "base_bumper_contact"
+    robot_furniture: tuple[str, ...] = ()
+    base_environment: str = "base_environment_contact"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class RoomObject:
+    """One more object of a room scene, as built into the model.
+
+    Attributes:
+        body: its body's name (its free joint is ``<body>_joint``).
+        spec: its object file.
+        entry: where the room file puts it.
+        bottom_m: its lowest point in its own frame [m] (<= 0).
+        radius_m: the radius of its footprint about its origin [m].
+    """
+
+    body: str
+    spec: ObjectSpec
+    entry: RoomObjectSpec
+    bottom_m: float
+    radius_m: float
 
 
 @dataclass(frozen=True, slots=True, kw_only=True, eq=False)
@@ -155,6 +185,8 @@ class Scene:
         T_world_table: pose of the table frame (top centre), shape (4, 4).
         object_bottom_m: the object's lowest point in its own frame [m] (<= 0).
         sensors: the contact sensors' names.
+        room_objects: a room's other objects.
+        object_radius_m: the radius of the object's footprint [m].
     """
 
     model: mujoco.MjModel
@@ -168,6 +200,8 @@ class Scene:
     T_world_table: NDArray[np.float64]
     object_bottom_m: float
     sensors: SensorNames
+    room_objects: tuple[RoomObject, ...] = ()
+    object_radius_m: float = 0.0
 
 
 def build_scene(scene: SceneSpec, obj: ObjectSpec, robot: RobotSpec) -> Scene:
@@ -274,7 +308,63 @@ def compile_scene(
         T_world_table=table_pose(scene),
         object_bottom_m=lowest_point_m(expand_shape(obj.shape)),
         sensors=sensors,
+        room_objects=room_objects(scene, obj),
+        object_radius_m=footprint_radius_m(obj),
     )
+
+
+def footprint_radius_m(obj: ObjectSpec) -> float:
+    """Radius about the object's origin that bounds its footprint in any pose [m].
+
+    A part upright in the object frame (no tilt in its quaternion) counts with
+    its horizontal extent, a tilted one with its bounding sphere: a little more
+    than the footprint, never less.
+    """
+    radius = 0.0
+    for part in expand_shape(obj.shape):
+        w, x, y, _ = part.quat
+        upright = abs(x) < 1e-9 and abs(y) < 1e-9
+        if part.type == "sphere":
+            extent = part.size[0]
+        elif part.type == "box":
+            extent = math.hypot(*part.size[:2]) if upright else math.hypot(*part.size)
+        else:
+            extent = part.size[0] if upright else math.hypot(*part.size[:2])
+        del w
+        radius = max(radius, math.hypot(part.pos[0], part.pos[1]) + extent)
+    return radius
+
+
+def room_objects(scene: SceneSpec, obj: ObjectSpec) -> tuple[RoomObject, ...]:
+    """A room's other objects with their body names.
+
+    An entry naming the trial's object is left out: the trial's object stands
+    on the table as ``placement`` says. A second copy of an object gets the
+    body ``<id>_2`` (then ``_3``...).
+    """
+    from world.scene.objects import load_object_spec
+
+    taken = {obj.name}
+    out = []
+    for entry in scene.objects:
+        if entry.object == obj.name:
+            continue
+        body, k = entry.object, 1
+        while body in taken:
+            k += 1
+            body = f"{entry.object}_{k}"
+        taken.add(body)
+        spec = load_object_spec(entry.object)
+        out.append(
+            RoomObject(
+                body=body,
+                spec=spec,
+                entry=entry,
+                bottom_m=lowest_point_m(expand_shape(spec.shape)),
+                radius_m=footprint_radius_m(spec),
+            )
+        )
+    return tuple(out)
 
 
 def table_pose(scene: SceneSpec) -> NDArray[np.float64]:
@@ -304,10 +394,16 @@ def compose_spec(
     _add_room(spec, scene)
     _add_table(spec, scene)
     obstacle_sensors = _add_obstacles(spec, scene)
+    furniture = _add_furniture(spec, scene)
     _add_object(spec, scene, obj)
+    for index, extra in enumerate(room_objects(scene, obj)):
+        _add_object(spec, scene, extra.spec, body=extra.body, park_index=index + 1)
     _add_overview_camera(spec, scene)
-    sensors = SensorNames(robot_obstacles=obstacle_sensors)
-    _add_contact_sensors(spec, obj.name, sensors, scene)
+    sensors = SensorNames(
+        robot_obstacles=obstacle_sensors,
+        robot_furniture=tuple(f"robot_{b}_contact" for b in furniture),
+    )
+    _add_contact_sensors(spec, obj.name, sensors, scene, furniture)
     return spec, sensors
 
 
@@ -479,16 +575,102 @@ def _add_obstacles(spec: mujoco.MjSpec, scene: SceneSpec) -> tuple[str, ...]:
     return tuple(names)
 
 
-def _add_object(spec: mujoco.MjSpec, scene: SceneSpec, obj: ObjectSpec) -> None:
+def _add_furniture(spec: mujoco.MjSpec, scene: SceneSpec) -> tuple[str, ...]:
+    """A room's furniture and walls as static bodies; returns their body names."""
+    bodies = []
+    common = {
+        "type": mujoco.mjtGeom.mjGEOM_BOX,
+        "contype": _ENV_CONTYPE,
+        "conaffinity": _ENV_CONAFFINITY,
+    }
+    for f in scene.furniture:
+        name = f"furniture_{f.name}"
+        body = spec.worldbody.add_body(
+            name=name,
+            pos=[*f.center_xy_m, 0.0],
+            quat=_quat_z(math.radians(f.yaw_deg)),
+        )
+        look = {
+            "rgba": list(f.rgba),
+            "friction": [f.friction, 0.005, 0.0001],
+            **common,
+        }
+        depth, width, height = f.size_m
+        if f.kind == "block":
+            body.add_geom(
+                name=f"{name}_block",
+                size=[0.5 * depth, 0.5 * width, 0.5 * height],
+                pos=[0.0, 0.0, 0.5 * height],
+                **look,
+            )
+        else:
+            half_top = 0.5 * f.top_thickness_m
+            body.add_geom(
+                name=f"{name}_top",
+                size=[0.5 * depth, 0.5 * width, half_top],
+                pos=[0.0, 0.0, height - half_top],
+                **look,
+            )
+            leg_h = 0.5 * (height - f.top_thickness_m)
+            lx, ly = 0.5 * depth - f.leg_width_m, 0.5 * width - f.leg_width_m
+            for i, (sx, sy) in enumerate(((1, 1), (1, -1), (-1, 1), (-1, -1))):
+                body.add_geom(
+                    name=f"{name}_leg_{i}",
+                    size=[0.5 * f.leg_width_m, 0.5 * f.leg_width_m, leg_h],
+                    pos=[sx * lx, sy * ly, leg_h],
+                    **look,
+                )
+        bodies.append(name)
+    walls = scene.walls
+    if walls is not None:
+        body = spec.worldbody.add_body(name="walls", pos=[*walls.center_xy_m, 0.0])
+        hx, hy = 0.5 * walls.size_m[0], 0.5 * walls.size_m[1]
+        t, h = walls.thickness_m, walls.height_m
+        for i, (pos, size) in enumerate(
+            (
+                ([hx + 0.5 * t, 0.0], [0.5 * t, hy + t]),
+                ([-hx - 0.5 * t, 0.0], [0.5 * t, hy + t]),
+                ([0.0, hy + 0.5 * t], [hx + t, 0.5 * t]),
+                ([0.0, -hy - 0.5 * t], [hx + t, 0.5 * t]),
+            )
+        ):
+            body.add_geom(
+                name=f"wall_{i}",
+                size=[*size, 0.5 * h],
+                pos=[*pos, 0.5 * h],
+                rgba=list(walls.rgba),
+                **common,
+            )
+        bodies.append("walls")
+    return tuple(bodies)
+
+
+def _add_object(
+    spec: mujoco.MjSpec,
+    scene: SceneSpec,
+    obj: ObjectSpec,
+    *,
+    body: str | None = None,
+    park_index: int = 0,
+) -> None:
+    """Add an object as a free body (``body``: its name, default the object id).
+
+    The trial's object waits above the table centre, a room's other objects on
+    the floor far behind the robot, spaced apart; ``Sim.reset`` places them.
+    """
+    name = body or obj.name
     parts = expand_shape(obj.shape)
     volumes = [primitive_volume_m3(p) for p in parts]
     total = sum(volumes)
-    # Parked above the table centre; Sim.reset places it.
-    height = scene.table.top_height_m - lowest_point_m(parts) + 0.05
-    body = spec.worldbody.add_body(
-        name=obj.name, pos=[*scene.table.center_xy_m, height]
-    )
-    body.add_freejoint(name=f"{obj.name}_joint")
+    if park_index == 0:
+        pos = [
+            *scene.table.center_xy_m,
+            scene.table.top_height_m - lowest_point_m(parts) + 0.05,
+        ]
+    else:
+        pos = [-40.0, 0.5 * park_index, -lowest_point_m(parts) + 0.001]
+    body_spec = spec.worldbody.add_body(name=name, pos=pos)
+    body_spec.add_freejoint(name=f"{name}_joint")
     timestep = scene.physics.timestep_s
     if obj.softness is None:
         solref = (OBJECT_SOLREF_TIMESTEPS * timestep, 1.0)
@@ -497,8 +679,8 @@ def _add_object(spec: mujoco.MjSpec, scene: SceneSpec, obj: ObjectSpec) -> None:
         solref = soft_contact_solref(obj.softness, obj.mass_kg, timestep)
         solimp = SOFT_OBJECT_SOLIMP
     for i, (part, volume) in enumerate(zip(parts, volumes, strict=True)):
-        _add_part(body, f"{obj.name}_geom_{i}", part, obj.mass_kg * volume / total)
-        geom = spec.geom(f"{obj.name}_geom_{i}")
+        _add_part(body_spec, f"{name}_geom_{i}", part, obj.mass_kg * volume / total)
+        geom = spec.geom(f"{name}_geom_{i}")
         geom.rgba = list(obj.rgba)
         geom.friction = list(obj.friction)
         geom.condim = obj.condim
@@ -598,7 +780,11 @@ _NETFORCE = 3  # mjtConReduce: 0 none, 1 mindist, 2 maxforce, 3 netforce
 
 
 def _add_contact_sensors(
-    spec: mujoco.MjSpec, object_body: str, names: SensorNames, scene: SceneSpec
+    spec: mujoco.MjSpec,
+    object_body: str,
+    names: SensorNames,
+    scene: SceneSpec,
+    furniture: tuple[str, ...] = (),
 ) -> None:
     xbody, body = mujoco.mjtObj.mjOBJ_XBODY, mujoco.mjtObj.mjOBJ_BODY
     pairs: list[tuple[str, mujoco.mjtObj, str, mujoco.mjtObj | None, str]] = [
@@ -615,6 +801,9 @@ def _add_contact_sensors(
     pairs.append((names.bumper, mujoco.mjtObj.mjOBJ_GEOM, BUMPER_GEOM, None, ""))
     for sensor, obstacle in zip(names.robot_obstacles, scene.obstacles, strict=True):
         pairs.append((sensor, xbody, ROBOT_ROOT, body, f"obstacle_{obstacle.name}"))
+    for sensor, furniture_body in zip(names.robot_furniture, furniture, strict=True):
+        pairs.append((sensor, xbody, ROBOT_ROOT, body, furniture_body))
+    pairs.append((names.base_environment, body, BASE_BODY, None, ""))
     for name, objtype, objname, reftype, refname in pairs:
         s = spec.add_sensor(
             name=name,

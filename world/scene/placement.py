@@ -1,4 +1,9 @@
-"""Per-trial object placement: sampled from a seed in the table's placement region."""
+"""Per-trial object placement: sampled from a seed in the table's placement region.
+
+A room's other objects (``SceneSpec.objects``) are drawn after the trial's object,
+each in its surface's region and clear of the objects already placed
+(:func:`sample_room_placements`).
+"""
 
 from __future__ import annotations
 
@@ -8,10 +13,17 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from world.scene.compose import RoomObject
 from world.scene.objects import ObjectSpec
 from world.scene.spec import SceneSpec
 
-__all__ = ("ObjectPlacement", "placement_pose", "sample_placement")
+__all__ = (
+    "ObjectPlacement",
+    "RoomPlacement",
+    "placement_pose",
+    "sample_placement",
+    "sample_room_placements",
+)
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -74,3 +86,89 @@ def placement_pose(
     yaw = yaw_table + placement.yaw_rad
     quat = np.array([math.cos(0.5 * yaw), 0.0, 0.0, math.sin(0.5 * yaw)])
     return pos, quat
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class RoomPlacement:
+    """Where one of a room's other objects stands, in its surface's frame.
+
+    Attributes:
+        body: the object's body.
+        on: the surface's name.
+        x_from_near_edge_m, y_m, yaw_rad: as :class:`ObjectPlacement`.
+        position_world_m: the body's position at release, (3,) [m].
+    """
+
+    body: str
+    on: str
+    x_from_near_edge_m: float
+    y_m: float
+    yaw_rad: float
+    position_world_m: tuple[float, float, float]
+
+
+def sample_room_placements(
+    rng: np.random.Generator,
+    scene: SceneSpec,
+    objects: tuple[RoomObject, ...],
+    taken: list[tuple[float, float, float]],
+    *,
+    gap_m: float = 0.03,
+    max_attempts: int = 100,
+) -> tuple[RoomPlacement, ...] | None:
+    """Draw a pose for each of a room's other objects, clear of each other.
+
+    The free-space check: two objects' footprint circles (``RoomObject.radius_m``)
+    stay ``gap_m`` apart, and apart from the circles in ``taken``.
+
+    Args:
+        rng: the trial's generator (three draws per attempt).
+        scene: the surfaces.
+        objects: the room's other objects, in order.
+        taken: ``(x, y, radius)`` circles already on surfaces (the trial's
+            object); extended with each placed object.
+        gap_m: clearance between footprints [m].
+        max_attempts: draws per object.
+
+    Returns:
+        The placements, or ``None`` when one object found no free pose.
+    """
+    surfaces = scene.surfaces()
+    out = []
+    for obj in objects:
+        surface = surfaces[obj.entry.on]
+        for _ in range(max_attempts):
+            x = float(rng.uniform(*obj.entry.x_from_near_edge_m))
+            y = float(rng.uniform(*obj.entry.y_m))
+            yaw = math.radians(float(rng.uniform(*obj.spec.placement.yaw_deg)))
+            local = np.array([-0.5 * surface.size_m[0] + x, y, 0.0, 1.0])
+            local[2] = -obj.bottom_m + scene.placement.drop_height_m
+            world_pos = (surface.T_world_surface @ local)[:3]
+            clear = all(
+                math.hypot(world_pos[0] - cx, world_pos[1] - cy)
+                >= obj.radius_m + r + gap_m
+                for cx, cy, r in taken
+            )
+            if clear:
+                break
+        else:
+            return None
+        taken.append((float(world_pos[0]), float(world_pos[1]), obj.radius_m))
+        surface_yaw = math.atan2(
+            surface.T_world_surface[1, 0], surface.T_world_surface[0, 0]
+        )
+        out.append(
+            RoomPlacement(
+                body=obj.body,
+                on=surface.name,
+                x_from_near_edge_m=x,
+                y_m=y,
+                yaw_rad=surface_yaw + yaw,
+                position_world_m=(
+                    float(world_pos[0]),
+                    float(world_pos[1]),
+                    float(world_pos[2]),
+                ),
+            )
+        )
+    return tuple(out)

@@ -5,6 +5,12 @@ objects are placed, where the robot starts, the overview camera and the physics
 settings. The table frame has its origin at the centre of the top surface, x pointing
 away from the robot's side of the table, z up.
 
+A room scene adds (docs/world.md, "Rooms"): more ``furniture`` (tables, and solid
+blocks such as a sofa or a counter), ``walls`` around the floor, more ``objects``
+standing on named surfaces (the table's ``name`` or a piece of furniture's), and
+named ``places`` the base can be sent to. Each surface also gives a place of its
+own: in front of its near edge (its frame's -x side), facing it.
+
 A scene file may start with ``extends: <scene>``: it then only lists what differs
 from that scene (mappings merge key by key, lists replace). This is how variations
 (a lower table, an obstacle on the table) are written without code.
@@ -12,11 +18,14 @@ from that scene (mappings merge key by key, lists replace). This is how variatio
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
+import numpy as np
+from numpy.typing import NDArray
 from pydantic import Field
 from ruamel.yaml.comments import CommentedMap
 
@@ -24,15 +33,20 @@ from common import SPEC_CONFIG, ConfigError, configs_dir, line_of, load_yaml, pa
 from world.errors import UnknownNameError
 
 __all__ = (
+    "FurnitureSpec",
     "LightSpec",
     "ObstacleSpec",
     "OverviewCameraSpec",
     "PhysicsSpec",
+    "PlaceSpec",
     "PlacementRegionSpec",
     "RenderingSpec",
     "RobotStartSpec",
+    "RoomObjectSpec",
     "SceneSpec",
+    "SurfaceFrame",
     "TableSpec",
+    "WallsSpec",
     "available_scenes",
     "load_scene_spec",
 )
@@ -44,6 +58,8 @@ RGBA = tuple[_Channel, _Channel, _Channel, _Channel]
 _Length = Annotated[float, Field(gt=0.0, le=20.0)]
 #: A position in the room [m].
 _Coord = Annotated[float, Field(ge=-50.0, le=50.0)]
+#: A name of a piece of furniture, a place or a body part: lower case, digits, "_".
+_Name = Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]*$", max_length=40)]
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -51,6 +67,8 @@ class TableSpec:
     """A four-legged table.
 
     Attributes:
+        name: the table's name in a room (its surface and its place are called
+            so; the MuJoCo body stays ``table``).
         top_height_m: height of the top surface above the floor [m].
         top_size_m: top extents (depth along table x, width along table y) [m].
         top_thickness_m: thickness of the top [m].
@@ -62,6 +80,7 @@ class TableSpec:
     """
 
     __pydantic_config__ = SPEC_CONFIG
+    name: _Name = "table"
     top_height_m: Annotated[float, Field(gt=0.05, le=2.0)]
     top_size_m: tuple[_Length, _Length]
     top_thickness_m: Annotated[float, Field(gt=0.0, le=0.5)] = 0.03
@@ -217,14 +236,153 @@ class RenderingSpec:
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
+class FurnitureSpec:
+    """A piece of furniture standing on the floor of a room.
+
+    Attributes:
+        name: unique in the scene (bodies ``furniture_<name>``); surfaces and
+            places are called by it.
+        kind: ``table`` (a top on four legs: the base sees the legs, the arm the
+            top) or ``block`` (solid to the floor: a sofa, a counter, a cabinet).
+        size_m: full extents (depth along its x, width along its y, height: the
+            top surface's height) [m].
+        center_xy_m: world position of its centre [m].
+        yaw_deg: world yaw of its frame [deg]; its near edge (where the robot
+            stands to use it) is the -x side.
+        surface: objects may stand on its top (a sofa's seat: no).
+        top_thickness_m, leg_width_m: a table's top and legs [m].
+        standoff_m: the base's place in front of it is this far from its near
+            edge [m] (the single-table scenes start 0.45 m from the edge).
+        friction: sliding friction [-].
+        rgba: colour.
+    """
+
+    __pydantic_config__ = SPEC_CONFIG
+    name: _Name
+    kind: Literal["table", "block"] = "table"
+    size_m: tuple[_Length, _Length, Annotated[float, Field(gt=0.05, le=3.0)]]
+    center_xy_m: tuple[_Coord, _Coord]
+    yaw_deg: Annotated[float, Field(ge=-360.0, le=360.0)] = 0.0
+    surface: bool = True
+    top_thickness_m: Annotated[float, Field(gt=0.0, le=0.5)] = 0.03
+    leg_width_m: Annotated[float, Field(gt=0.0, le=1.0)] = 0.05
+    standoff_m: Annotated[float, Field(ge=0.2, le=3.0)] = 0.45
+    friction: Annotated[float, Field(gt=0.0, le=10.0)] = 0.7
+    rgba: RGBA = (0.5, 0.4, 0.3, 1.0)
+
+    def __post_init__(self) -> None:
+        if self.kind == "table":
+            if self.size_m[2] <= self.top_thickness_m:
+                raise ValueError("a table's height must exceed top_thickness_m")
+            if min(self.size_m[:2]) <= 2 * self.leg_width_m:
+                raise ValueError("a table's size_m must exceed two leg widths")
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class WallsSpec:
+    """Walls around a rectangular room (the base laser sees them).
+
+    Attributes:
+        size_m: the room's inside extents (x, y) [m].
+        center_xy_m: the room's centre [m].
+        height_m: wall height [m].
+        thickness_m: wall thickness [m].
+        rgba: colour.
+    """
+
+    __pydantic_config__ = SPEC_CONFIG
+    size_m: tuple[_Length, _Length]
+    center_xy_m: tuple[_Coord, _Coord] = (0.0, 0.0)
+    height_m: Annotated[float, Field(gt=0.1, le=5.0)] = 1.0
+    thickness_m: Annotated[float, Field(gt=0.01, le=1.0)] = 0.1
+    rgba: RGBA = (0.85, 0.84, 0.8, 1.0)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class RoomObjectSpec:
+    """One more object of a room, standing on a named surface at every reset.
+
+    Attributes:
+        object: the object id (``configs/objects/<id>.yaml``).
+        on: the surface: the table's ``name`` or a surface furniture's.
+        x_from_near_edge_m: depth range from that surface's near edge [m].
+        y_m: lateral range in that surface's frame [m].
+    """
+
+    __pydantic_config__ = SPEC_CONFIG
+    object: str
+    on: _Name
+    x_from_near_edge_m: tuple[float, float]
+    y_m: tuple[float, float]
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class PlaceSpec:
+    """A named base pose in the room (``move_to`` drives there).
+
+    Attributes:
+        x_m, y_m: position of the base [m].
+        yaw_deg: heading [deg].
+    """
+
+    __pydantic_config__ = SPEC_CONFIG
+    x_m: _Coord
+    y_m: _Coord
+    yaw_deg: Annotated[float, Field(ge=-360.0, le=360.0)] = 0.0
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class SurfaceFrame:
+    """A surface objects stand on: the table or a surface furniture's top.
+
+    Attributes:
+        name: the surface's name.
+        size_m: top extents (depth along x, width along y) [m].
+        T_world_surface: the frame at the top's centre, x away from its near
+            edge, z up, (4, 4).
+        top_height_m: the top's height [m].
+        standoff_m: where the base stands in front of it, from the near edge [m].
+    """
+
+    name: str
+    size_m: tuple[float, float]
+    T_world_surface: NDArray[np.float64]
+    top_height_m: float
+    standoff_m: float
+
+    def place(self) -> PlaceSpec:
+        """The base pose in front of the near edge, facing the surface."""
+        T = self.T_world_surface
+        x_axis = T[:2, 0]
+        centre = T[:2, 3] - x_axis * (0.5 * self.size_m[0] + self.standoff_m)
+        yaw = math.degrees(math.atan2(x_axis[1], x_axis[0]))
+        return PlaceSpec(x_m=float(centre[0]), y_m=float(centre[1]), yaw_deg=yaw)
+
+    def contains_xy(self, xy: NDArray[np.float64], margin_m: float = 0.0) -> bool:
+        """Whether a world point lies over the top (shrunk by ``margin_m``)."""
+        local = self.T_world_surface[:2, :2].T @ (
+            np.asarray(xy, dtype=float)[:2] - self.T_world_surface[:2, 3]
+        )
+        return bool(
+            abs(local[0]) <= 0.5 * self.size_m[0] - margin_m
+            and abs(local[1]) <= 0.5 * self.size_m[1] - margin_m
+        )
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
 class SceneSpec:
-    """A room with one table.
+    """A room with a table (and, in a room scene, more furniture and objects).
 
     Attributes:
         name: scene name (the file stem).
         description: one line for people.
-        table: the table objects are placed on.
+        table: the table the trial's object is placed on.
         obstacles: static boxes on the table.
+        furniture: more furniture on the floor.
+        walls: walls around the floor, or none.
+        objects: more objects, each on a named surface (the trial's object is
+            placed by ``placement`` on the table).
+        places: named base poses (each surface has one of its own too).
         placement: where objects are placed.
         robot_start: the robot's start pose.
         pregrasp_configuration: the robot configuration for grasping from this
@@ -241,6 +399,10 @@ class SceneSpec:
     description: str = ""
     table: TableSpec
     obstacles: tuple[ObstacleSpec, ...] = ()
+    furniture: tuple[FurnitureSpec, ...] = ()
+    walls: WallsSpec | None = None
+    objects: tuple[RoomObjectSpec, ...] = ()
+    places: Mapping[_Name, PlaceSpec] = field(default_factory=dict)
     placement: PlacementRegionSpec
     robot_start: RobotStartSpec = RobotStartSpec()
     pregrasp_configuration: str
@@ -256,6 +418,53 @@ class SceneSpec:
         names = [o.name for o in self.obstacles]
         if len(set(names)) != len(names):
             raise ValueError(f"obstacle names must be unique (got {names})")
+        named = [self.table.name, *(f.name for f in self.furniture), *self.places]
+        if len(set(named)) != len(named):
+            raise ValueError(
+                f"the table, furniture and place names must be unique (got {named})"
+            )
+
+    def surfaces(self) -> dict[str, SurfaceFrame]:
+        """Every surface objects may stand on, by name (the table first)."""
+        t = self.table
+        out = {
+            t.name: SurfaceFrame(
+                name=t.name,
+                size_m=t.top_size_m,
+                T_world_surface=_frame(t.center_xy_m, t.yaw_deg, t.top_height_m),
+                top_height_m=t.top_height_m,
+                standoff_m=0.45,
+            )
+        }
+        for f in self.furniture:
+            if f.surface:
+                out[f.name] = SurfaceFrame(
+                    name=f.name,
+                    size_m=(f.size_m[0], f.size_m[1]),
+                    T_world_surface=_frame(f.center_xy_m, f.yaw_deg, f.size_m[2]),
+                    top_height_m=f.size_m[2],
+                    standoff_m=f.standoff_m,
+                )
+        return out
+
+    def all_places(self) -> dict[str, PlaceSpec]:
+        """Every named base pose: ``start``, each surface's, then ``places``."""
+        start = self.robot_start
+        out = {"start": PlaceSpec(x_m=start.x_m, y_m=start.y_m, yaw_deg=start.yaw_deg)}
+        out.update({name: s.place() for name, s in self.surfaces().items()})
+        out.update(self.places)
+        return out
+
+
+def _frame(
+    center_xy: tuple[float, float], yaw_deg: float, z: float
+) -> NDArray[np.float64]:
+    yaw = math.radians(yaw_deg)
+    c, s = math.cos(yaw), math.sin(yaw)
+    T = np.eye(4)
+    T[:2, :2] = [[c, -s], [s, c]]
+    T[:3, 3] = (center_xy[0], center_xy[1], z)
+    return T
 
 
 def available_scenes() -> tuple[str, ...]:
@@ -282,8 +491,49 @@ def load_scene_spec(name_or_path: str | Path) -> SceneSpec:
     spec = parse_spec(SceneSpec, data, source=path, what="scene file")
     _check_configurations(spec, data, path)
     _check_region(spec, data, path)
+    _check_room(spec, data, path)
     _check_camera(spec, data, path)
     return spec
+
+
+def _check_room(spec: SceneSpec, data: Any, path: Path) -> None:
+    """Room objects must name a known object and a surface, their region on it."""
+    from world.scene.objects import available_objects
+
+    surfaces = spec.surfaces()
+    known = available_objects()
+    for i, entry in enumerate(spec.objects):
+        if entry.object not in known:
+            raise UnknownNameError(
+                "object",
+                entry.object,
+                known,
+                source=path,
+                line=line_of(data, ("objects", i, "object")),
+            )
+        surface = surfaces.get(entry.on)
+        if surface is None:
+            raise UnknownNameError(
+                "surface",
+                entry.on,
+                tuple(surfaces),
+                source=path,
+                line=line_of(data, ("objects", i, "on")),
+                fix="Name the table or a furniture with surface: true",
+            )
+        depth, width = surface.size_m
+        for key, (low, high), (lo, hi) in (
+            ("x_from_near_edge_m", entry.x_from_near_edge_m, (0.0, depth)),
+            ("y_m", entry.y_m, (-0.5 * width, 0.5 * width)),
+        ):
+            if not lo <= low <= high <= hi:
+                raise ConfigError(
+                    f"objects[{i}].{key} {[low, high]} is not a range (low, high) on "
+                    f"the {depth} x {width} m top of {entry.on!r}, within "
+                    f"[{lo:g}, {hi:g}]",
+                    source=path,
+                    line=line_of(data, ("objects", i, key)),
+                )
 
 
 def _check_region(spec: SceneSpec, data: Any, path: Path) -> None:
