@@ -17,6 +17,7 @@ from primitives import PrimitiveLibrary
 from skills.errors import SkillInputError, SkillSetupError
 from world import HSR, HSRKinematics
 from world.errors import UnknownNameError
+from world.navigation import RoomMap
 from world.perception import Perception
 from world.wholebody.server import WholeBodyServer
 
@@ -44,6 +45,8 @@ class RobotHandles:
         perception: object detection from head RGB-D frames.
         library: the primitive library (skill -> primitive by context).
         kinematics: the robot's own kinematic model (head gaze, grasp frames).
+        room_map: the map of the room with its named places (``move_to``), or
+            ``None``.
     """
 
     hsr: HSR
@@ -51,6 +54,7 @@ class RobotHandles:
     perception: Perception
     library: PrimitiveLibrary
     kinematics: HSRKinematics
+    room_map: RoomMap | None = None
 
     def check_configurations(self, node: str, names: Iterable[str | None]) -> None:
         """Raise for the first of ``names`` the robot file does not define.

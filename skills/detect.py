@@ -19,6 +19,7 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 from types import MappingProxyType
+from typing import Literal
 
 from py_trees.common import Status
 
@@ -51,7 +52,14 @@ class DetectParams:
 
     Attributes:
         object: the object id to look for (needs the appearance model), or
-            ``None`` for the largest object on the surface.
+            ``None`` for any object on the surface (``choose``).
+        choose: without ``object``, which object on the surface: the
+            ``largest`` (the Table 1 campaigns have one) or the ``nearest`` to
+            the base (a tidy-up takes the objects nearest first). A detect
+            that asks for neither (``object`` unset, ``choose`` largest) after
+            a target was written looks for that target the way it was chosen:
+            the same object id, or the object nearest the old target (a
+            recovery looking again for what it was picking).
         correction: grasp point from the visible points' mean (``"none"``, the
             paper's eq. 8) or from the fitted box centre (``"extent"``).
         pan_rad: head pan while looking [rad].
@@ -74,6 +82,7 @@ class DetectParams:
 
     __pydantic_config__ = SPEC_CONFIG
     object: str | None = None
+    choose: Literal["largest", "nearest"] = "largest"
     correction: CentroidCorrection = "none"
     pan_rad: float = 0.0
     tilts_rad: tuple[float, ...] = (-0.45, -0.65, -0.85)
@@ -184,8 +193,9 @@ class Detect(Skill[DetectParams]):
             return Status.RUNNING
         hsr = self._robot.hsr
         frame = hsr.rgbd()
+        wanted, nearest_to = self._wanted()
         result = self._perception.detect(
-            frame, rng=self.context.rng, target=self.params.object
+            frame, rng=self.context.rng, target=wanted, nearest_to_xy=nearest_to
         )
         refused = self._elsewhere(result) if isinstance(result, Detection) else None
         if isinstance(result, Detection) and refused is None:
@@ -211,6 +221,30 @@ class Detect(Skill[DetectParams]):
             )
         self._look()
         return Status.RUNNING
+
+    def _wanted(self) -> tuple[str | None, tuple[float, float] | None]:
+        """The object id to ask for and the point to take the nearest object to."""
+        p = self.params
+        if p.object is not None:
+            return p.object, None
+        if p.choose == "nearest":
+            base = self._robot.hsr.base_pose()
+            return None, (base.x_m, base.y_m)
+        if self.has("target"):
+            before = self.read("target", Target)
+            if before.chosen == "nearest":
+                xy = before.position_world
+                return None, (float(xy[0]), float(xy[1]))
+            if before.chosen != "largest" and self._perception.appearance is not None:
+                return before.chosen, None
+        return None, None
+
+    def _chosen(self) -> str:
+        """How this detection chose its object (``Target.chosen``)."""
+        wanted, nearest_to = self._wanted()
+        if wanted is not None:
+            return wanted
+        return "largest" if nearest_to is None else "nearest"
 
     def _found_or_return(self, result: Detection, frame: RGBDFrame) -> Status:
         """The target now, or after the head is back from a centred look.
@@ -259,6 +293,7 @@ class Detect(Skill[DetectParams]):
                 near_edge_world=edge_world,
                 detection=result,
                 frame=frame,
+                chosen=self._chosen(),
             ),
         )
         cut = f" (cut off at the {', '.join(result.cut_off)})" if result.cut_off else ""

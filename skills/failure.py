@@ -73,6 +73,9 @@ class FailureReason(enum.StrEnum):
     TIMEOUT = "timeout"
     #: A generic condition node found its condition false.
     CONDITION_FAILED = "condition_failed"
+    #: ``move_to`` found no path for the base on the room map (with the laser's
+    #: returns added), or the path stayed blocked after replanning.
+    PATH_BLOCKED = "path_blocked"
     #: A node returned FAILURE without a typed reason (e.g. an inverter).
     UNSPECIFIED = "unspecified"
 

@@ -28,6 +28,10 @@ class Target:
         detection: the perception result it came from, for logging (``None`` for
             a place target computed from another target).
         frame: the RGB-D frame it was detected in, for logging.
+        chosen: how ``detect`` chose it among the objects in view: ``largest``,
+            ``nearest`` (to the base), or the object id asked for; a later
+            ``detect`` without its own choice (a recovery looking again) looks
+            for the same object the same way.
     """
 
     position_world: NDArray[np.float64]
@@ -36,6 +40,7 @@ class Target:
     near_edge_world: NDArray[np.float64] | None = None
     detection: Detection | None = None
     frame: RGBDFrame | None = None
+    chosen: str = "largest"
 
     def __post_init__(self) -> None:
         """Freeze the arrays."""

@@ -32,6 +32,7 @@ from world.errors import (
 )
 from world.robot.hsr import HSR
 from world.robot.kinematics import HSRKinematics
+from world.robot.laser import LaserScan, LaserSpec
 from world.robot.names import (
     ARM_JOINTS,
     BASE_JOINTS,
@@ -73,6 +74,8 @@ __all__ = (
     "FingerContactForces",
     "HSRKinematics",
     "JointState",
+    "LaserScan",
+    "LaserSpec",
     "MotionSource",
     "ObjectPlacement",
     "ObjectSpec",

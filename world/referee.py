@@ -151,6 +151,11 @@ class Referee:
         self._base_contacts = 0
         self._base_touching = False
         self._first_base_contact_s: float | None = None
+        d = self._sim.data
+        self._start_z = {
+            name: float(d.xpos[self._sim.index.body_id(name)][2])
+            for name in self._object_bodies
+        }
 
     def update(self, time_s: float) -> None:
         """Record the contact forces of this step."""
@@ -216,6 +221,15 @@ class Referee:
     def first_base_contact_s(self) -> float | None:
         """Sim time of the first base contact, or ``None``."""
         return self._first_base_contact_s
+
+    @property
+    def has_room_objects(self) -> bool:
+        """Whether the scene has more objects than the trial's."""
+        return len(self._object_bodies) > 1
+
+    def start_height_m(self, body: str) -> float:
+        """The object's body height at the last reset [m]."""
+        return self._start_z.get(body, 0.0)
 
     def objects(self) -> tuple[ObjectState, ...]:
         """Every object of the scene (the trial's first), where it is now."""

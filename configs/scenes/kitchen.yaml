@@ -1,15 +1,18 @@
 # A kitchen-dining room (issue #18): the dining table (objects.yaml
-# tables.dining_table: top 0.74 m, 1.20 x 0.80 m) with a chair at each end, a
+# tables.dining_table: top 0.74 m, 1.20 x 0.80 m) with a chair at one end and one
+# behind it, a
 # counter along the right wall (a block 0.60 m deep, 1.80 m long; its top at
 # 0.74 m, the dining table's height: a kitchen counter is usually 0.85-0.90 m,
 # which the robot's place configurations were not tuned for) and a cabinet by
 # the door, inside 4.5 x 4.6 m of walls. The robot starts by the door.
 #
-# Places: `dining_table` at x = 0.40 facing +x (0.45 m from its near edge, as in
-# dining_table.yaml); `counter` at y = -1.35 facing -y.
+# Places, 0.6 m from each surface's near edge (the arm swings to its preplace
+# configuration there before `align` drives in): `dining_table` at x = 0.25
+# facing +x; `counter` at y = -1.1 facing -y.
 name: kitchen
 description: "Kitchen-dining room: dining table with chairs, counter, cabinet; objects to fetch"
 table:
+  standoff_m: 0.6             # its place: 0.6 m from the near edge (move_to)
   name: dining_table
   top_height_m: 0.74
   top_size_m: [0.80, 1.20]
@@ -31,10 +34,10 @@ furniture:
     center_xy_m: [1.25, 1.15]
     surface: false
     rgba: [0.45, 0.3, 0.2, 1.0]
-  - name: chair_right
+  - name: chair_far
     kind: block
     size_m: [0.45, 0.45, 0.45]
-    center_xy_m: [1.25, -0.75]
+    center_xy_m: [1.95, -0.1]
     surface: false
     rgba: [0.45, 0.3, 0.2, 1.0]
   - name: cabinet

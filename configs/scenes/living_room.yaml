@@ -5,11 +5,13 @@
 # door, 2.2 m from the coffee table. World frame: x along the room, z up.
 #
 # Each surface has a place in front of its near edge (its frame's -x side), facing
-# it: `coffee_table` at x = 0.475 (0.45 m from the edge, as in the single-table
-# scenes), `side_table` at y = 1.25 facing +y.
+# it, 0.6 m from the edge (the arm swings to its preplace configuration there
+# before `align` drives in): `coffee_table` at x = 0.325, `side_table` at y = 1.1
+# facing +y.
 name: living_room
 description: "Living room: coffee table, long side table, sofa, armchair; three objects to tidy"
 table:
+  standoff_m: 0.6             # its place: 0.6 m from the near edge (move_to)
   name: coffee_table
   top_height_m: 0.42
   top_size_m: [0.55, 1.00]
@@ -29,13 +31,13 @@ furniture:
     rgba: [0.6, 0.5, 0.38, 1.0]
   - name: sofa
     kind: block
-    size_m: [0.85, 2.0, 0.45]
+    size_m: [0.85, 2.0, 0.38]
     center_xy_m: [2.45, 0.0]
     surface: false
     rgba: [0.3, 0.35, 0.5, 1.0]
   - name: sofa_back
     kind: block
-    size_m: [0.2, 2.0, 0.8]
+    size_m: [0.2, 2.0, 0.75]
     center_xy_m: [2.98, 0.0]
     surface: false
     rgba: [0.3, 0.35, 0.5, 1.0]

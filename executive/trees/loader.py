@@ -30,7 +30,7 @@ from executive.errors import (
     TreeValueError,
     UnwrittenKeyError,
 )
-from executive.trees.args import ARG_NAME_PATTERN, ArgValue, plain_scalar
+from executive.trees.args import ARG_NAME_PATTERN, ArgValue, plain_scalar, substitute
 from executive.trees.nodes.context import ParseContext, check_keys, check_name
 from executive.trees.nodes.decorator import DecoratorKind, DecoratorSpec
 from executive.trees.nodes.kind import Location, NodeKinds, NodeSpec
@@ -38,7 +38,12 @@ from executive.trees.nodes.registry import BUILTIN_NODE_KINDS, INCLUDE
 from executive.trees.nodes.skill import SkillSpec
 from executive.trees.registry import SkillRegistry
 from executive.trees.spec import TreeSpec, iter_nodes
-from executive.trees.success import SUCCESS_CRITERIA, Held, SuccessCriterion
+from executive.trees.success import (
+    ROOM_CRITERIA,
+    SUCCESS_CRITERIA,
+    Held,
+    SuccessCriterion,
+)
 from skills.keys import FAILURE
 
 __all__ = (
@@ -215,16 +220,8 @@ class _Loader:
         bound = _bind_args(declared, given, path, data, site)
         scope = _Scope(source=path, args=bound, stack=(*stack, resolved))
         root = self.node(scope, data["root"], line_of(data, ("root",)))
-        success = data.get("success", Held.name)
-        if success not in SUCCESS_CRITERIA:
-            raise TreeValueError(
-                f"unknown success criterion {success!r}",
-                name=str(success),
-                source=path,
-                line=line_of(data, ("success",)),
-                choices=tuple(SUCCESS_CRITERIA),
-            )
-        return name, bound, root, SUCCESS_CRITERIA[success]
+        success = _success(data, bound, path)
+        return name, bound, root, success
 
     # ------------------------------------------------------------ nodes
 
@@ -412,3 +409,55 @@ def _bind_args(
             )
         bound[arg] = value
     return bound
+
+
+def _success(
+    data: Mapping[str, Any], args: Mapping[str, ArgValue], path: Path
+) -> SuccessCriterion:
+    """The file's ``success:``: a criterion's name, or ``{name: {key: value}}``.
+
+    Settings are strings and may use the tree's arguments (``{to}``).
+    """
+    raw = data.get("success", Held.name)
+    line = line_of(data, ("success",))
+    choices = (*SUCCESS_CRITERIA, *ROOM_CRITERIA)
+    if isinstance(raw, str) and raw in SUCCESS_CRITERIA:
+        return SUCCESS_CRITERIA[raw]
+    if isinstance(raw, Mapping) and len(raw) == 1:
+        ((name, settings),) = raw.items()
+        if name in ROOM_CRITERIA:
+            keys, factory = ROOM_CRITERIA[name]
+            given = settings if isinstance(settings, Mapping) else {}
+            if set(given) != set(keys):
+                raise TreeValueError(
+                    f"success criterion {name!r} needs exactly the settings "
+                    f"{list(keys)}, got {list(given)}",
+                    name=str(name),
+                    source=path,
+                    line=line,
+                    choices=keys,
+                )
+            values = {}
+            for key in keys:
+                value = given[key]
+                if isinstance(value, str):
+                    value = substitute(value, args, source=path, line=line)
+                if not isinstance(value, str) or not value:
+                    raise TreeValueError(
+                        f"success criterion {name!r}: {key} must be a surface "
+                        f"name, got {value!r}",
+                        name=str(name),
+                        source=path,
+                        line=line,
+                    )
+                values["source" if key == "from" else key] = value
+            return factory(**values)
+    raise TreeValueError(
+        f"unknown success criterion {raw!r}",
+        name=str(raw),
+        source=path,
+        line=line,
+        choices=choices,
+        fix="Write a criterion's name (held, placed) or {fetched: {to: S}} / "
+        "{tidied: {from: S, to: S}}",
+    )

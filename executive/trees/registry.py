@@ -109,13 +109,16 @@ def default_registry() -> SkillRegistry:
 
     Returns:
         A new registry: detect, align, plan_grasp, pregrasp, grasp, retreat,
-        place_target, place, hold_steady and the condition object_held.
+        place_target, place_on, place, move_to, hold_steady and the condition
+        object_held.
     """
     from skills.align import Align
     from skills.detect import Detect
     from skills.grasp import Grasp
+    from skills.move_to import MoveTo
     from skills.object_held import HoldSteady, ObjectHeld
     from skills.place import Place
+    from skills.place_on import PlaceOn
     from skills.place_target import PlaceTarget
     from skills.plan_grasp import PlanGrasp
     from skills.pregrasp import Pregrasp
@@ -132,6 +135,8 @@ def default_registry() -> SkillRegistry:
             "object_held": ObjectHeld,
             "hold_steady": HoldSteady,
             "place_target": PlaceTarget,
+            "place_on": PlaceOn,
             "place": Place,
+            "move_to": MoveTo,
         }
     )

@@ -24,7 +24,13 @@ import py_trees
 from py_trees.common import Access
 
 from executive.runner import RunResult, RunStart, TickRecord
-from executive.trees.success import SuccessCriterion, Thresholds, TrialFacts
+from executive.trees.success import (
+    ObjectOutcome,
+    SuccessCriterion,
+    Thresholds,
+    Tidied,
+    TrialFacts,
+)
 from executive.trial.record import DetectionCheck, Verdict
 from skills.failure import FailureReason
 from skills.keys import GRASP_PLAN, TARGET_POSE
@@ -108,6 +114,10 @@ class TrialJudge:
             key="plan", access=Access.READ, remap_to="/" + GRASP_PLAN
         )
         self._plan: GraspPlan | None = None
+        # A room's objects: where each started, and whether the robot ever had it.
+        self._room = referee.has_room_objects
+        self._start_surfaces: dict[str, str | None] = {}
+        self._had: set[str] = set()
 
     @property
     def hold_s(self) -> float:
@@ -136,6 +146,9 @@ class TrialJudge:
         self._detections = []
         self._target = None
         self._plan = None
+        self._had = set()
+        if self._room:
+            self._start_surfaces = {o.body: o.surface for o in self._referee.objects()}
 
     def on_tick(self, record: TickRecord) -> None:
         """Watch for the object being held and for detections; sum base travel."""
@@ -149,6 +162,10 @@ class TrialJudge:
         self._in_fingers = in_fingers
         self._last_width = width
         self._travel.update(self._hsr.base_pose())
+        if self._room:
+            for obj in self._referee.objects():
+                if obj.touches_robot and obj.position_m[2] > self._lift_z(obj.body):
+                    self._had.add(obj.body)
         if self._blackboard.exists("target"):
             target = self._blackboard.get("target")
             if isinstance(target, Target) and target is not self._target:
@@ -166,8 +183,18 @@ class TrialJudge:
         del result
         self._hsr.hold()
 
+    def _lift_z(self, body: str) -> float:
+        """An object this high is off its start surface (2 cm above it) [m]."""
+        return self._referee.start_height_m(body) + 0.02
+
     def _check(self, target: Target, sim_time_s: float) -> DetectionCheck:
         truth = self._referee.object_position_m()
+        if self._room:
+            # Among several objects the estimate is checked against the nearest.
+            truth = min(
+                (np.asarray(o.position_m) for o in self._referee.objects()),
+                key=lambda p: float(np.linalg.norm(target.position_world[:2] - p[:2])),
+            )
         # The referee's position is the object's base; the estimate is a grasp
         # point: compare horizontally, where both mean the centre.
         error = float(np.linalg.norm(target.position_world[:2] - truth[:2]))
@@ -200,7 +227,26 @@ class TrialJudge:
             moved_m=float(
                 np.linalg.norm(referee.object_position_m() - self._start_object)
             ),
+            objects=self._objects(held),
+            base_contacts=referee.base_contacts,
         )
+
+    def _objects(self, held: bool) -> tuple[ObjectOutcome, ...]:
+        if not self._room:
+            return ()
+        out = []
+        for i, obj in enumerate(self._referee.objects()):
+            had = obj.body in self._had or (i == 0 and (self._ever_held or held))
+            out.append(
+                ObjectOutcome(
+                    body=obj.body,
+                    start_surface=self._start_surfaces.get(obj.body),
+                    end_surface=obj.surface,
+                    up_z=obj.up_z,
+                    ever_held=had,
+                )
+            )
+        return tuple(out)
 
     def verdict(self, criterion: SuccessCriterion) -> Verdict:
         """Judge the trial by the tree's criterion (after the hold check).
@@ -213,6 +259,22 @@ class TrialJudge:
         """
         facts = self.facts()
         reason = criterion.reason(facts, self.params.thresholds)
+        room: dict[str, Any] = {}
+        if facts.objects:
+            moved = (
+                criterion.moved(facts, self.params.thresholds)
+                if isinstance(criterion, Tidied)
+                else None
+            )
+            room = {
+                "objects_moved": None if moved is None else moved[0],
+                "objects_to_move": None if moved is None else moved[1],
+                "navigation_collisions": facts.base_contacts,
+                "max_base_contact_N": round(self._referee.max_base_contact_force_N, 3),
+                "objects": tuple(
+                    (o.body, o.start_surface, o.end_surface) for o in facts.objects
+                ),
+            }
         return Verdict(
             success=reason is None,
             reason=reason,
@@ -221,4 +283,5 @@ class TrialJudge:
             max_table_force_N=round(facts.max_table_force_N, 3),
             base_travel_m=round(self._travel.distance_m, 4),
             object_moved_m=round(facts.moved_m, 4),
+            **room,
         )

@@ -63,6 +63,14 @@ class Verdict:
             contact force [N].
         base_travel_m: distance the base travelled [m].
         object_moved_m: how far the object moved from its start [m].
+        objects_moved: a tidy-up's objects that stand on the target surface at
+            the end (``None`` for other tasks).
+        objects_to_move: a tidy-up's objects that stood on the surface to clear.
+        navigation_collisions: in a room, times the base touched anything
+            (``None`` in the single-table scenes).
+        max_base_contact_N: the largest contact force on the base [N].
+        objects: in a room, each object's ``(body, start surface, end
+            surface)``.
     """
 
     success: bool
@@ -72,10 +80,15 @@ class Verdict:
     max_table_force_N: float
     base_travel_m: float
     object_moved_m: float
+    objects_moved: int | None = None
+    objects_to_move: int | None = None
+    navigation_collisions: int | None = None
+    max_base_contact_N: float | None = None
+    objects: tuple[tuple[str, str | None, str | None], ...] = ()
 
     def to_json(self) -> dict[str, Any]:
-        """The verdict as JSON-able values."""
-        return {
+        """The verdict as JSON-able values (a room's fields only in a room)."""
+        out: dict[str, Any] = {
             "success": self.success,
             "reason": self.reason,
             "held_at_end": self.held_at_end,
@@ -84,6 +97,15 @@ class Verdict:
             "base_travel_m": self.base_travel_m,
             "object_moved_m": self.object_moved_m,
         }
+        if self.navigation_collisions is not None:
+            out |= {
+                "objects_moved": self.objects_moved,
+                "objects_to_move": self.objects_to_move,
+                "navigation_collisions": self.navigation_collisions,
+                "max_base_contact_N": self.max_base_contact_N,
+                "objects": [list(o) for o in self.objects],
+            }
+        return out
 
     @classmethod
     def from_json(cls, data: Mapping[str, Any]) -> Verdict:
@@ -97,6 +119,14 @@ class Verdict:
             max_table_force_N=float(data["max_table_force_N"]),
             base_travel_m=float(data["base_travel_m"]),
             object_moved_m=float(data["object_moved_m"]),
+            objects_moved=data.get("objects_moved"),
+            objects_to_move=data.get("objects_to_move"),
+            navigation_collisions=data.get("navigation_collisions"),
+            max_base_contact_N=data.get("max_base_contact_N"),
+            objects=tuple(
+                (str(b), None if s is None else str(s), None if e is None else str(e))
+                for b, s, e in data.get("objects", ())
+            ),
         )
 
 

@@ -11,11 +11,13 @@ import functools
 from dataclasses import dataclass
 from pathlib import Path
 
+from common import REPO_ROOT
 from primitives import PrimitiveLibrary
 from primitives.library import default_library_path
 from skills.context import RobotHandles
 from world import HSR, HSRKinematics, Sim
-from world.perception import Perception
+from world.navigation import room_map
+from world.perception import AppearanceModel, Perception
 from world.referee import Referee
 from world.wholebody import WholeBodyServer
 
@@ -68,9 +70,10 @@ def build_rig(scene: str, obj: str, library: str | None = None) -> Rig:
     robot = RobotHandles(
         hsr=hsr,
         server=server,
-        perception=Perception(),
+        perception=Perception(appearance=_appearance()),
         library=_library(library),
         kinematics=kinematics,
+        room_map=room_map(sim.scene.scene),
     )
     return Rig(
         scene=scene,
@@ -80,6 +83,18 @@ def build_rig(scene: str, obj: str, library: str | None = None) -> Rig:
         robot=robot,
         referee=Referee(sim),
     )
+
+
+#: The appearance model ``detect`` identifies objects by (tools/learn_appearance.py).
+APPEARANCE_PATH = REPO_ROOT / "configs" / "perception" / "appearance.yaml"
+
+
+@functools.lru_cache(maxsize=1)
+def _appearance() -> AppearanceModel | None:
+    """The learned appearance model, read once per process (``None``: no file)."""
+    if not APPEARANCE_PATH.is_file():
+        return None
+    return AppearanceModel.load(APPEARANCE_PATH)
 
 
 def _library(path: str | None) -> PrimitiveLibrary:

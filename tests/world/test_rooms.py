@@ -74,11 +74,11 @@ def test_each_surface_gives_a_place_in_front_of_its_near_edge() -> None:
     assert set(places) >= {"start", "coffee_table", "side_table"}
     assert "sofa" not in places  # not a surface
     coffee = places["coffee_table"]
-    # The table's near edge at x = 1.2 - 0.275; the base 0.45 m before it.
-    assert coffee.x_m == pytest.approx(1.2 - 0.275 - 0.45)
+    # The table's near edge at x = 1.2 - 0.275; the base 0.6 m before it.
+    assert coffee.x_m == pytest.approx(1.2 - 0.275 - 0.6)
     assert coffee.yaw_deg == pytest.approx(0.0)
     side = places["side_table"]  # turned 90 deg: its near edge faces -y
-    assert side.y_m == pytest.approx(1.9 - 0.2 - 0.45)
+    assert side.y_m == pytest.approx(1.9 - 0.2 - 0.6)
     assert side.yaw_deg == pytest.approx(90.0)
 
 

@@ -203,13 +203,18 @@ class Perception:
         *,
         target: str | None = None,
         rng: np.random.Generator,
+        nearest_to_xy: tuple[float, float] | None = None,
     ) -> Detection | NotDetected:
         """Find the target on the supporting surface in view.
 
         Args:
             frame: one head RGB-D frame.
-            target: an object id of the appearance model, or ``None`` for the
-                largest object on the surface (the campaign has one).
+            target: an object id of the appearance model, or ``None`` for any
+                object on the surface: the largest (the Table 1 campaigns have
+                one), or with ``nearest_to_xy`` the nearest.
+            nearest_to_xy: without a ``target``, take the object whose centroid
+                is nearest this world point (the robot's base: "any object on
+                this surface, nearest first") [m].
             rng: the RANSAC generator; the same frame and seed give the same
                 result.
 
@@ -247,7 +252,16 @@ class Perception:
                 target=target,
                 table_height_m=table_z,
             )
-        chosen, label, cost = self._choose(seg.candidates, target)
+        candidates = seg.candidates
+        if target is None and nearest_to_xy is not None:
+            here = np.asarray(nearest_to_xy, dtype=float)
+            candidates = tuple(
+                sorted(
+                    candidates,
+                    key=lambda c: float(np.hypot(*(c.centroid_world[:2] - here))),
+                )
+            )
+        chosen, label, cost = self._choose(candidates, target)
         if chosen is None:
             return NotDetected(
                 reason=NotDetectedReason.TARGET_NOT_FOUND,

@@ -3,8 +3,10 @@
 ``names`` (joints, frames, sensors of hsrb.xml), ``spec`` (the robot file), ``hsr``
 (:class:`HSR`: sensing and commands), ``depth_model`` (what the head camera's
 depth sensor reports for the rendered depth), ``drivers`` (servo set points at the
-driver rate), ``readings`` (frozen sensor values), ``kinematics`` (the Pinocchio
-model), ``travel`` (:class:`BaseTravel`: distance the base drove, from odometry).
+driver rate), ``readings`` (frozen sensor values), ``laser`` (the base laser range
+finder: :class:`LaserScan`, :class:`LaserSpec`, :class:`BaseLaser`),
+``kinematics`` (the Pinocchio model), ``travel`` (:class:`BaseTravel`: distance
+the base drove, from odometry).
 """
 
 from world.robot.depth_model import (
@@ -25,6 +27,12 @@ from world.robot.hsr import (
 )
 from world.robot.kinematics import (
     HSRKinematics,
+)
+from world.robot.laser import (
+    LASER_SITE,
+    BaseLaser,
+    LaserScan,
+    LaserSpec,
 )
 from world.robot.names import (
     ARM_JOINTS,
@@ -84,6 +92,7 @@ __all__ = (
     "HEAD_JOINTS",
     "HSR",
     "HSRB_MJCF",
+    "LASER_SITE",
     "LEFT_FINGER_ROOT",
     "PALM_BODY",
     "RIGHT_FINGER_ROOT",
@@ -92,6 +101,7 @@ __all__ = (
     "TORSO_JOINT",
     "TORSO_LIFT_RATIO",
     "BaseDriver",
+    "BaseLaser",
     "BaseLimitsSpec",
     "BasePose",
     "BaseTravel",
@@ -105,6 +115,8 @@ __all__ = (
     "HSRKinematics",
     "JointDriver",
     "JointState",
+    "LaserScan",
+    "LaserSpec",
     "RGBDFrame",
     "RobotSpec",
     "ServoSpec",

@@ -4,14 +4,15 @@ Sensing: joint states by name, base odometry, gripper opening, the wrist
 force-torque sensor, head RGB-D frames with intrinsics and camera pose (the depth
 through the robot file's depth model, :mod:`world.robot.depth_model`), the joints'
 servo efforts and the base bumper (what the safety stop reads,
-:mod:`world.wholebody.safety`), and each finger's contact force against anything
-that is not the robot. Commands: base velocity in the base frame, arm and
+:mod:`world.wholebody.safety`), each finger's contact force against anything
+that is not the robot, and the base laser's planar scans
+(:mod:`world.robot.laser`). Commands: base velocity in the base frame, arm and
 head joint velocities or positions, head pan/tilt, gripper width or grip force.
 
 Nothing here reveals ground truth about objects: that is :class:`world.referee.Referee`.
 Constructing an ``HSR`` registers its drivers with the Sim (at the robot file's
 ``driver_period_s``) and a reset hook that clears all commands and restarts the
-sensing stream (the depth noise's generator) from its seed.
+sensing streams (the depth and laser noises' generators) from their seed.
 """
 
 from __future__ import annotations
@@ -32,6 +33,7 @@ from world.robot.drivers import (
     HSRDrivers,
     JointDriver,
 )
+from world.robot.laser import BaseLaser, LaserScan, LaserSpec
 from world.robot.names import (
     ARM_JOINTS,
     BASE_JOINTS,
@@ -63,6 +65,34 @@ __all__ = ("HSR",)
 STATE_JOINTS: tuple[str, ...] = (*ARM_JOINTS, *HEAD_JOINTS, GRIPPER_JOINT)
 #: Seed of the sensing stream until :meth:`HSR.seed_sensing` gives another.
 DEFAULT_SENSING_SEED = 0
+#: Spawn key word that derives the laser noise's stream from the sensing seed
+#: (:func:`laser_seed_sequence`); ASCII "lasr", far from the small child indices
+#: that ``SeedSequence.spawn`` hands out.
+LASER_STREAM_KEY = 0x6C617372
+
+
+def laser_seed_sequence(seed: np.random.SeedSequence | int) -> np.random.SeedSequence:
+    """The laser noise's stream, derived from a sensing seed.
+
+    The seed itself keeps seeding the depth noise exactly as before; the laser's
+    stream is the seed's child with :data:`LASER_STREAM_KEY` appended to its spawn
+    key, built directly (``seed.spawn`` would advance the caller's child counter).
+    So the same seed gives the same laser noise, and neither stream shifts the
+    other.
+
+    Args:
+        seed: an int >= 0 or a :class:`numpy.random.SeedSequence`.
+
+    Returns:
+        The laser stream's seed sequence.
+    """
+    if isinstance(seed, np.random.SeedSequence):
+        return np.random.SeedSequence(
+            seed.entropy,
+            spawn_key=(*seed.spawn_key, LASER_STREAM_KEY),
+            pool_size=seed.pool_size,
+        )
+    return np.random.SeedSequence(seed, spawn_key=(LASER_STREAM_KEY,))
 
 
 class HSR:
@@ -70,9 +100,11 @@ class HSR:
 
     Args:
         sim: the Sim the robot lives in (one ``HSR`` per Sim).
+        laser: the base laser's parameters; default :class:`LaserSpec`'s
+            (the HSR-B's Hokuyo UST-20LX).
     """
 
-    def __init__(self, sim: Sim) -> None:
+    def __init__(self, sim: Sim, *, laser: LaserSpec | None = None) -> None:
         self._sim = sim
         self._robot: RobotSpec = sim.scene.robot
         ix = sim.index
@@ -106,12 +138,15 @@ class HSR:
             FollowingErrorLimit(sim, self._robot),
             self._robot.driver_period_s,
         )
+        self._laser = BaseLaser(sim.model, laser)
         sim.add_controller(self._drivers)
         sim.add_reset_hook(self._drivers.reset)
-        # The sensor noise's own stream; every reset restarts it from its seed, so
-        # a reset and the same commands give the same frames.
+        # The sensor noise's own streams (depth, and the laser's derived from the
+        # same seed); every reset restarts them from the seed, so a reset and the
+        # same commands give the same frames and scans.
         self._sensing_seed: np.random.SeedSequence | int = DEFAULT_SENSING_SEED
         self._sensing_rng = np.random.default_rng(self._sensing_seed)
+        self._laser_rng = np.random.default_rng(laser_seed_sequence(self._sensing_seed))
         sim.add_reset_hook(lambda: self.seed_sensing(self._sensing_seed))
 
     # ---------------------------------------------------------------- specs
@@ -268,17 +303,21 @@ class HSR:
         return T
 
     def seed_sensing(self, seed: np.random.SeedSequence | int) -> None:
-        """Restart the sensing stream (the depth noise) from ``seed``.
+        """Restart the sensing streams (the depth and laser noise) from ``seed``.
 
-        Until called, the stream starts from :data:`DEFAULT_SENSING_SEED`; each
-        :meth:`world.Sim.reset` restarts it from the last seed given. A trial
-        passes a stream spawned from its seed (``executive.trial.seeds``).
+        Until called, the streams start from :data:`DEFAULT_SENSING_SEED`; each
+        :meth:`world.Sim.reset` restarts them from the last seed given. A trial
+        passes a stream spawned from its seed (``executive.trial.seeds``). The
+        depth noise draws from ``seed`` itself, the laser noise from a stream
+        derived from it (:func:`laser_seed_sequence`), so scans do not shift the
+        depth noise and frames do not shift the laser's.
 
         Args:
             seed: an int >= 0 or a spawned :class:`numpy.random.SeedSequence`.
         """
         self._sensing_seed = seed
         self._sensing_rng = np.random.default_rng(seed)
+        self._laser_rng = np.random.default_rng(laser_seed_sequence(seed))
 
     def rgbd(self) -> RGBDFrame:
         """Capture one head RGB-D frame (renders the current state).
@@ -304,6 +343,24 @@ class HSR:
             depth_m=depth,
             K=self._K.copy(),
             T_world_camera=self.camera_pose(),
+        )
+
+    @property
+    def laser_spec(self) -> LaserSpec:
+        """What the base laser measures (beams, angles, ranges, noise)."""
+        return self._laser.spec
+
+    def laser_scan(self) -> LaserScan:
+        """One scan of the base laser range finder in the current state.
+
+        Level beams from ``base_range_sensor_link`` over the laser's angle span
+        about the base's heading; the robot's own links never return a beam, and
+        ranges without a return are ``inf`` (:class:`world.robot.laser.LaserScan`).
+        The range noise is drawn from the laser's sensing stream
+        (:meth:`seed_sensing`).
+        """
+        return self._laser.scan(
+            self._sim.data, self._laser_rng, time_s=self._sim.time_s
         )
 
     # ------------------------------------------------------------- commands

@@ -69,6 +69,7 @@ class TableSpec:
     Attributes:
         name: the table's name in a room (its surface and its place are called
             so; the MuJoCo body stays ``table``).
+        standoff_m: its place (``move_to``) is this far from its near edge [m].
         top_height_m: height of the top surface above the floor [m].
         top_size_m: top extents (depth along table x, width along table y) [m].
         top_thickness_m: thickness of the top [m].
@@ -81,6 +82,7 @@ class TableSpec:
 
     __pydantic_config__ = SPEC_CONFIG
     name: _Name = "table"
+    standoff_m: Annotated[float, Field(ge=0.2, le=3.0)] = 0.45
     top_height_m: Annotated[float, Field(gt=0.05, le=2.0)]
     top_size_m: tuple[_Length, _Length]
     top_thickness_m: Annotated[float, Field(gt=0.0, le=0.5)] = 0.03
@@ -252,7 +254,9 @@ class FurnitureSpec:
         surface: objects may stand on its top (a sofa's seat: no).
         top_thickness_m, leg_width_m: a table's top and legs [m].
         standoff_m: the base's place in front of it is this far from its near
-            edge [m] (the single-table scenes start 0.45 m from the edge).
+            edge [m]: far enough for the arm to swing to its preplace or
+            pregrasp configuration before ``align`` drives in (the arm swings
+            forward below the top; a block's side meets it at 0.45 m).
         friction: sliding friction [-].
         rgba: colour.
     """
@@ -266,7 +270,7 @@ class FurnitureSpec:
     surface: bool = True
     top_thickness_m: Annotated[float, Field(gt=0.0, le=0.5)] = 0.03
     leg_width_m: Annotated[float, Field(gt=0.0, le=1.0)] = 0.05
-    standoff_m: Annotated[float, Field(ge=0.2, le=3.0)] = 0.45
+    standoff_m: Annotated[float, Field(ge=0.2, le=3.0)] = 0.6
     friction: Annotated[float, Field(gt=0.0, le=10.0)] = 0.7
     rgba: RGBA = (0.5, 0.4, 0.3, 1.0)
 
@@ -433,7 +437,7 @@ class SceneSpec:
                 size_m=t.top_size_m,
                 T_world_surface=_frame(t.center_xy_m, t.yaw_deg, t.top_height_m),
                 top_height_m=t.top_height_m,
-                standoff_m=0.45,
+                standoff_m=t.standoff_m,
             )
         }
         for f in self.furniture:

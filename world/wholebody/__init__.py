@@ -4,8 +4,9 @@
 goal type), ``executor`` (:class:`GoalExecutor`: the contract of one goal kind, and
 its :class:`Finish`), one executor per goal kind: ``follow`` (a motion of the grasp
 point), ``configuration`` (arm joints on one minimum-jerk profile), ``base_pose``
-(the base to a pose); ``context`` (:class:`ExecutorContext`: the handles executors
-get), ``stall`` (:class:`StallDetector`: progress over a window), ``goals`` (goals,
+(the base to a pose), ``base_path`` (the base along a path of waypoints, pure
+pursuit); ``context`` (:class:`ExecutorContext`: the handles executors get),
+``stall`` (:class:`StallDetector`: progress over a window), ``goals`` (goals,
 feedback, results), ``params`` (its settings in the robot file), ``motion`` (the
 stepping protocol a followed motion satisfies), ``linear_motion`` (a minimum-jerk
 line), ``ik`` (WDLS and the m_cap split, eqs. 2-5), ``reach`` (the offline reach
@@ -17,6 +18,9 @@ angles in [rad], times in sim seconds [s]; joint arrays are ordered as
 ``ARM_JOINTS``.
 """
 
+from world.wholebody.base_path import (
+    BasePathExecutor,
+)
 from world.wholebody.base_pose import (
     BasePoseExecutor,
 )
@@ -35,6 +39,7 @@ from world.wholebody.follow import (
 )
 from world.wholebody.goals import (
     ArmConfigurationGoal,
+    BasePathGoal,
     BasePoseGoal,
     FollowMotionGoal,
     Goal,
@@ -80,6 +85,8 @@ __all__ = (
     "EXECUTORS",
     "ArmConfigurationExecutor",
     "ArmConfigurationGoal",
+    "BasePathExecutor",
+    "BasePathGoal",
     "BasePoseExecutor",
     "BasePoseGoal",
     "DampingParams",

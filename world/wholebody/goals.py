@@ -19,6 +19,7 @@ from world.wholebody.motion import MotionSource
 
 __all__ = (
     "ArmConfigurationGoal",
+    "BasePathGoal",
     "BasePoseGoal",
     "FollowMotionGoal",
     "Goal",
@@ -41,7 +42,8 @@ class MotionOutcome(enum.StrEnum):
     COLLISION = "collision"
     #: The goal did not finish within its sim-time budget.
     TIMEOUT = "timeout"
-    #: The executed grasp point fell too far behind the planned one.
+    #: The executed grasp point fell too far behind the planned one, or the base
+    #: strayed too far from its path.
     TRACKING_ERROR = "tracking_error"
     #: A joint sat at its position limit while the goal still needed it to move.
     JOINT_LIMIT = "joint_limit"
@@ -162,7 +164,88 @@ class BasePoseGoal:
     timeout_s: float = 30.0
 
 
-Goal = FollowMotionGoal | ArmConfigurationGoal | BasePoseGoal
+@dataclass(frozen=True, slots=True, kw_only=True)
+class BasePathGoal:
+    """Drive the base along a path of waypoints in the world (odometry) frame.
+
+    The base follows the polyline through the waypoints (pure pursuit,
+    :mod:`world.wholebody.base_path`) without stopping at the intermediate ones,
+    slows to stop at the last one and turns to ``yaw_rad`` there. A navigation
+    planner's path fits as it is: consecutive repeated waypoints are skipped.
+
+    Attributes:
+        waypoints_xy_m: the path's waypoints ``(x, y)`` of ``base_link`` [m], at
+            least two: the first where the path starts (where the base is), the
+            last the goal position.
+        yaw_rad: heading at the goal [rad].
+        lookahead_m: the carrot is this far ahead along the path of the base's
+            projection on it [m]; longer is smoother and cuts corners more (a
+            90-degree corner by about 0.3 x ``lookahead_m``; much below 0.15 m
+            the acceleration limit swings the base wide instead:
+            docs/wholebody.md); the last ``lookahead_m`` is driven as a base
+            pose goal, turning to ``yaw_rad``.
+        max_speed_mps: cap on the base's speed [m/s]; ``None`` (or more than the
+            robot file's ``base.max_linear_speed_mps``) drives at the robot's limit.
+        tolerance_m: position tolerance at the goal [m].
+        tolerance_rad: heading tolerance at the goal [rad].
+        timeout_s: sim-time budget [s]; ``None`` means twice the path's length at
+            the speed limit plus 15 s (to turn and settle at the ends).
+        tracking_limit_m: abort when the base is farther than this from the path [m].
+        face_travel: turn the base to face the direction of travel while driving
+            (the base laser looks forward), then to ``yaw_rad`` at the goal;
+            ``False`` turns it towards ``yaw_rad`` from the start.
+    """
+
+    waypoints_xy_m: tuple[tuple[float, float], ...]
+    yaw_rad: float
+    lookahead_m: float = 0.2
+    max_speed_mps: float | None = None
+    tolerance_m: float = 0.01
+    tolerance_rad: float = 0.02
+    timeout_s: float | None = None
+    tracking_limit_m: float = 0.25
+    face_travel: bool = True
+
+    def __post_init__(self) -> None:
+        """Validate the waypoints and ranges; store the waypoints as float pairs.
+
+        Raises:
+            ValueError: fewer than two waypoints, a waypoint that is not two finite
+                numbers, or a tolerance, limit or time that is not positive.
+        """
+        try:
+            points = tuple((float(x), float(y)) for x, y in self.waypoints_xy_m)
+        except (TypeError, ValueError):
+            raise ValueError(
+                f"waypoints_xy_m must be (x, y) pairs, got {self.waypoints_xy_m!r}"
+            ) from None
+        if len(points) < 2:
+            raise ValueError(
+                f"waypoints_xy_m needs at least 2 waypoints (the path's start and "
+                f"its goal), got {len(points)}"
+            )
+        bad = [k for k, p in enumerate(points) if not all(map(math.isfinite, p))]
+        if bad:
+            raise ValueError(
+                f"waypoints_xy_m[{bad[0]}] is not finite: {points[bad[0]]}"
+            )
+        object.__setattr__(self, "waypoints_xy_m", points)
+        if not math.isfinite(self.yaw_rad):
+            raise ValueError(f"yaw_rad must be finite, got {self.yaw_rad}")
+        positive = {
+            "lookahead_m": self.lookahead_m,
+            "tolerance_m": self.tolerance_m,
+            "tolerance_rad": self.tolerance_rad,
+            "tracking_limit_m": self.tracking_limit_m,
+            "max_speed_mps": self.max_speed_mps,
+            "timeout_s": self.timeout_s,
+        }
+        for name, value in positive.items():
+            if value is not None and not (math.isfinite(value) and value > 0.0):
+                raise ValueError(f"{name} must be a positive number, got {value}")
+
+
+Goal = FollowMotionGoal | ArmConfigurationGoal | BasePoseGoal | BasePathGoal
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -172,12 +255,17 @@ class MotionFeedback:
     Attributes:
         time_s: sim time [s].
         planned_world: planned grasp-point position (3,) [m] (the goal's target
-            for configuration and base goals).
-        executed_world: the grasp point's position (3,) [m].
+            for configuration and base pose goals; the carrot ``(x, y, 0)`` for
+            base path goals).
+        executed_world: the grasp point's position (3,) [m] (``base_link``'s
+            ``(x, y, 0)`` for base goals).
         m_cap: the arm's capability coefficient in [0, 1] (eq. 3).
         sigma_min: smallest singular value of the arm's position Jacobian.
         base_velocity: commanded base velocity (vx, vy, wz) in the base frame.
-        phase: the motion's phase (1 at the start, towards 0), or 0.
+        phase: the motion's phase (1 at the start, towards 0), or 0; of a base
+            path goal, the fraction of the path still ahead.
+        cross_track_m: of a base path goal, the base's distance from the path [m];
+            NaN for the other goals.
     """
 
     time_s: float
@@ -187,6 +275,7 @@ class MotionFeedback:
     sigma_min: float
     base_velocity: FloatArray
     phase: float
+    cross_track_m: float = math.nan
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)

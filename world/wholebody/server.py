@@ -29,6 +29,7 @@ from numpy.typing import NDArray
 from world.errors import WorldError
 from world.robot.kinematics import HSRKinematics
 from world.robot.travel import BaseTravel
+from world.wholebody.base_path import BasePathExecutor
 from world.wholebody.base_pose import BasePoseExecutor
 from world.wholebody.configuration import ArmConfigurationExecutor
 from world.wholebody.context import ExecutorContext
@@ -36,6 +37,7 @@ from world.wholebody.executor import Finish, GoalExecutor
 from world.wholebody.follow import FollowMotionExecutor
 from world.wholebody.goals import (
     ArmConfigurationGoal,
+    BasePathGoal,
     BasePoseGoal,
     FollowMotionGoal,
     Goal,
@@ -72,6 +74,7 @@ EXECUTORS: Mapping[type, ExecutorFactory] = MappingProxyType(
         FollowMotionGoal: FollowMotionExecutor,
         ArmConfigurationGoal: ArmConfigurationExecutor,
         BasePoseGoal: BasePoseExecutor,
+        BasePathGoal: BasePathExecutor,
     }
 )
 

@@ -5,7 +5,10 @@ It succeeds when the latest typed failure on the blackboard (key ``failure``,
 fail) has one of the reasons, and fails otherwise (also when nothing has failed
 yet). It never records a typed failure of its own: a false condition is a branch
 not taken, not a robot failure. With ``selector`` it lets a tree act on the
-reason; ``recover`` (``recover.py``) packages the common pattern.
+reason; ``recover`` (``recover.py``) packages the common pattern. With ``node:
+NAME`` it also asks that the failure came from the node called ``NAME`` (the last
+part of the failure's node path): "the look found nothing" rather than "something
+found nothing" (tidy_table.yaml).
 
 .. code-block:: yaml
 
@@ -34,7 +37,7 @@ from executive.errors import TreeValueError
 from executive.trees.nodes.context import ParseContext
 from executive.trees.nodes.kind import BuildContext, Location, NodeKind, NodeSpec
 from executive.trees.nodes.reasons import parse_reasons
-from skills.failure import Failure, FailureReason
+from skills.failure import NODE_PATH_SEPARATOR, Failure, FailureReason
 from skills.keys import FAILURE, is_valid_key
 
 __all__ = ("FailedWith", "FailedWithKind", "FailedWithSpec")
@@ -49,6 +52,7 @@ class FailedWithSpec:
         reasons: the reasons that make it succeed.
         key: the blackboard key holding the failure.
         where: file and line.
+        node: only a failure of the node with this name counts, or ``None``.
     """
 
     kind: ClassVar[str] = "failed_with"
@@ -57,6 +61,7 @@ class FailedWithSpec:
     reasons: tuple[FailureReason, ...]
     key: str
     where: Location
+    node: str | None = None
 
     @property
     def children(self) -> tuple[NodeSpec, ...]:
@@ -76,13 +81,19 @@ class FailedWith(Behaviour):
         name: the node name.
         reasons: the reasons that make it succeed.
         key: the blackboard key holding the latest :class:`Failure`.
+        node: only a failure of the node with this name counts, or ``None``.
     """
 
     def __init__(
-        self, name: str, reasons: tuple[FailureReason, ...], key: str = FAILURE
+        self,
+        name: str,
+        reasons: tuple[FailureReason, ...],
+        key: str = FAILURE,
+        node: str | None = None,
     ) -> None:
         super().__init__(name=name)
         self.reasons = frozenset(reasons)
+        self.node = node
         self._blackboard = self.attach_blackboard_client(name=name)
         self._blackboard.register_key(
             key="failure", access=Access.READ, remap_to="/" + key
@@ -95,6 +106,8 @@ class FailedWith(Behaviour):
             self.feedback_message = "no failure yet"
             return Status.FAILURE
         holds = failure.reason in self.reasons
+        if self.node is not None:
+            holds = holds and failure.node.split(NODE_PATH_SEPARATOR)[-1] == self.node
         self.feedback_message = f"last failure {failure.reason.value} at {failure.node}"
         return Status.SUCCESS if holds else Status.FAILURE
 
@@ -106,7 +119,7 @@ class FailedWithKind(NodeKind[FailedWithSpec]):
     """``failed_with: [reasons]`` with ``name:`` and ``key:``."""
 
     name = FailedWithSpec.kind
-    keys = ("failed_with", "name", "key")
+    keys = ("failed_with", "name", "key", "node")
     spec_type = FailedWithSpec
 
     def parse(self, raw: Mapping[str, Any], ctx: ParseContext) -> FailedWithSpec:
@@ -123,14 +136,23 @@ class FailedWithKind(NodeKind[FailedWithSpec]):
                 line=line_of(raw, ("key",)),
                 fix="Use lower-case snake case, optionally with '/' namespaces",
             )
+        node = ctx.scalar(raw, "node")
+        if node is not None and not isinstance(node, str):
+            raise TreeValueError(
+                f"failed_with's node must be a node name, got {node!r}",
+                name=str(node),
+                source=ctx.source,
+                line=line_of(raw, ("node",)),
+            )
         return FailedWithSpec(
             name=ctx.name(raw, "name", default=self.name),
             reasons=reasons,
             key=key,
             where=ctx.where,
+            node=node,
         )
 
     def build(self, spec: FailedWithSpec, builder: BuildContext) -> Behaviour:
         """Build the condition (see :meth:`NodeKind.build`)."""
-        behaviour: Behaviour = FailedWith(spec.name, spec.reasons, spec.key)
+        behaviour: Behaviour = FailedWith(spec.name, spec.reasons, spec.key, spec.node)
         return behaviour

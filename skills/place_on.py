@@ -1,0 +1,241 @@
+"""``place_on``: where to put the held object down on the surface in front of the robot.
+
+``place_target`` puts the object back on the table it came from, beside where it
+was. After ``move_to`` has brought the robot to another surface, this skill looks
+at that surface (the head at each tilt in turn, as ``detect`` does), finds its
+supporting plane and near edge in one RGB-D frame, and takes the first free spot
+of a row along the near edge: ``depth_m`` beyond the edge, at the lateral offsets
+``lateral_m`` (straight ahead first, then alternately right and left, further
+out). A spot is free when every point seen on the held object's footprint there
+(grown by ``margin_m``, a square of the footprint's longer side: the object may
+have turned in the hand) is on the plane: not beyond the surface's edge and not
+on another object (``place_target.footprint_problem``). The place point is at the
+height the object was held above its old surface, now above this one.
+
+Once the place is written the head goes back to ``rest_tilt_rad`` and the skill
+succeeds when it is there: tilted further down, the head's face is in the way of
+the forearm as the arm swings up to its preplace configuration.
+
+Fails with ``not_detected`` when no tilt shows a surface with its near edge, and
+with ``unreachable`` when no spot of the row is free.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from types import MappingProxyType
+
+import numpy as np
+from py_trees.common import Status
+
+from common import SPEC_CONFIG
+from skills.context import RobotHandles, SkillContext
+from skills.failure import FailureReason
+from skills.keys import PLACE_TARGET, TARGET_POSE
+from skills.place_target import PlaceTargetParams, footprint_problem
+from skills.skill import Skill
+from skills.target import Target
+from world.perception import NotDetected, OrientedBox
+from world.perception.edge import near_edge_distance_m
+from world.robot.names import HEAD_JOINTS
+
+__all__ = ("PlaceOn", "PlaceOnParams")
+
+#: The head counts as still below this joint speed [rad/s].
+_HEAD_STILL_RADPS = 0.02
+#: The head counts as back at its rest tilt within this [rad] ...
+_HEAD_AT_RAD = 0.03
+#: ... and the skill stops waiting for it after this long [s].
+_BACK_WITHIN_S = 4.0
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class PlaceOnParams:
+    """Parameters of ``place_on``.
+
+    Attributes:
+        depth_m: the place's centre beyond the surface's near edge [m].
+        lateral_m: lateral offsets of the spots tried, from the arm's line
+            (``lateral_offset_m`` left of the base centre), in order [m].
+        lateral_offset_m: the shoulder's offset left of the base centre [m].
+        tilts_rad: head tilts to try in turn [rad].
+        rest_tilt_rad: the head's tilt once the place is found [rad].
+        pan_rad: head pan while looking [rad].
+        settle_min_s, settle_max_s: the wait after moving the head [s].
+        margin_m: the footprint checked is grown by this on every side [m].
+        surface_tolerance_m: a point this near the plane is on the surface [m].
+        min_free_fraction: share of the footprint's points that must be free.
+        min_points: fewest points seen on the footprint to judge it.
+    """
+
+    __pydantic_config__ = SPEC_CONFIG
+    depth_m: float = 0.14
+    lateral_m: tuple[float, ...] = (0.0, -0.15, 0.15, -0.30, 0.30, -0.45, 0.45)
+    lateral_offset_m: float = 0.078
+    tilts_rad: tuple[float, ...] = (-0.45, -0.65, -0.85)
+    rest_tilt_rad: float = -0.45
+    pan_rad: float = 0.0
+    settle_min_s: float = 0.3
+    settle_max_s: float = 1.5
+    margin_m: float = 0.02
+    surface_tolerance_m: float = 0.01
+    min_free_fraction: float = 0.97
+    min_points: int = 30
+
+    def __post_init__(self) -> None:
+        """Validate ranges."""
+        if self.depth_m <= 0.0 or not self.lateral_m or not self.tilts_rad:
+            raise ValueError("need depth_m > 0, one lateral offset and one tilt")
+        if not 0.0 <= self.settle_min_s <= self.settle_max_s:
+            raise ValueError("need 0 <= settle_min_s <= settle_max_s")
+        # The free-surface check's own validation.
+        self.check_params()
+
+    def check_params(self) -> PlaceTargetParams:
+        """The free-surface check's settings."""
+        return PlaceTargetParams(
+            margin_m=self.margin_m,
+            surface_tolerance_m=self.surface_tolerance_m,
+            min_free_fraction=self.min_free_fraction,
+            min_points=self.min_points,
+        )
+
+
+class PlaceOn(Skill[PlaceOnParams]):
+    """Look at the surface ahead and write a free place on it."""
+
+    Params = PlaceOnParams
+    INPUTS = MappingProxyType({"picked": TARGET_POSE})
+    OUTPUTS = MappingProxyType({"target": PLACE_TARGET})
+    REPR_PARAMS = ("depth_m",)
+
+    def on_setup(self, context: SkillContext) -> None:
+        """Take the robot."""
+        self._robot: RobotHandles = context.require_robot(self.name)
+        self._tilt = 0
+        self._since_s = 0.0
+        self._last = ""
+
+    def initialise(self) -> None:
+        """Point the head at the first tilt."""
+        self._tilt = 0
+        self._last = ""
+        self._done = ""
+        self._look()
+
+    def _look(self) -> None:
+        self._robot.hsr.command_head(
+            self.params.pan_rad, self.params.tilts_rad[self._tilt]
+        )
+        self._since_s = self.context.clock.now()
+
+    def _settled(self) -> bool:
+        elapsed = self.context.clock.now() - self._since_s
+        if elapsed < self.params.settle_min_s:
+            return False
+        if elapsed >= self.params.settle_max_s:
+            return True
+        speeds = self._robot.hsr.joint_velocities(HEAD_JOINTS)
+        return bool(max(abs(float(v)) for v in speeds) < _HEAD_STILL_RADPS)
+
+    def update(self) -> Status:
+        """Wait for the head, look, and write the first free spot."""
+        if self._done:
+            return self._head_rested()
+        if not self._settled():
+            self.feedback_message = (
+                f"looking at the surface (tilt {self.params.tilts_rad[self._tilt]})"
+            )
+            return Status.RUNNING
+        status = self._try_frame()
+        if status is Status.SUCCESS:
+            self._robot.hsr.command_head(self.params.pan_rad, self.params.rest_tilt_rad)
+            self._since_s = self.context.clock.now()
+            self._done = self.feedback_message
+            return self._head_rested()
+        if status is not None:
+            return status
+        self._tilt += 1
+        if self._tilt >= len(self.params.tilts_rad):
+            return self.fail(
+                FailureReason.NOT_DETECTED,
+                f"no surface with its near edge at any of "
+                f"{len(self.params.tilts_rad)} head tilts (last: {self._last})",
+            )
+        self._look()
+        return Status.RUNNING
+
+    def _try_frame(self) -> Status | None:
+        """Judge one frame: a status, or ``None`` to look at the next tilt."""
+        hsr = self._robot.hsr
+        frame = hsr.rgbd()
+        seg = self._robot.perception.segment(frame, rng=self.context.rng)
+        if isinstance(seg, NotDetected):
+            self._last = seg.message
+            return None
+        pose = hsr.base_pose()
+        T = pose.T_world_base
+        edge = near_edge_distance_m(frame, seg.plane, T)
+        if edge is None:
+            self._last = "the surface's near edge is not in view"
+            return None
+        picked = self.read("picked", Target)
+        side = float(max(picked.size_m[0], picked.size_m[1]))
+        height = picked.size_m[2]
+        plane_z = seg.plane.height_at(T[:2, 3] + T[:2, 0] * edge)
+        held_above = float(picked.position_world[2] - picked.table_height_m)
+        forward = edge + self.params.depth_m
+        far = np.array([1e3, 1e3, 0.0])
+        nothing = OrientedBox(center_world=far, size_m=np.zeros(3), yaw_rad=0.0)
+        problems = []
+        for lateral in self.params.lateral_m:
+            left = self.params.lateral_offset_m + lateral
+            centre = (T @ [forward, left, 0.0, 1.0])[:3]
+            centre[2] = plane_z + 0.5 * height
+            footprint = OrientedBox(
+                center_world=centre,
+                size_m=np.array([side, side, height]),
+                yaw_rad=pose.yaw_rad,
+            )
+            problem = footprint_problem(
+                frame, seg.plane, footprint, nothing, self.params.check_params()
+            )
+            if problem is not None:
+                problems.append(f"{lateral:+.2f} m: {problem}")
+                continue
+            position = np.array([centre[0], centre[1], plane_z + held_above])
+            edge_world = (T @ [edge, left, plane_z, 1.0])[:3]
+            self.write(
+                "target",
+                Target(
+                    position_world=position,
+                    table_height_m=plane_z,
+                    size_m=np.array(picked.size_m),
+                    near_edge_world=edge_world,
+                ),
+            )
+            self.feedback_message = (
+                f"place at {[round(float(v), 3) for v in position]} on the surface "
+                f"at {plane_z:.3f} m ({lateral:+.2f} m aside; edge {edge:.3f} m ahead)"
+            )
+            return Status.SUCCESS
+        return self.fail(
+            FailureReason.UNREACHABLE,
+            f"no free place on the surface at {plane_z:.3f} m: " + "; ".join(problems),
+        )
+
+    def _head_rested(self) -> Status:
+        """SUCCESS once the head is back at its rest tilt (or has had long enough)."""
+        want = (self.params.pan_rad, self.params.rest_tilt_rad)
+        have = self._robot.hsr.joint_positions(HEAD_JOINTS)
+        back = all(
+            abs(float(h) - w) < _HEAD_AT_RAD for h, w in zip(have, want, strict=True)
+        )
+        if back or self.context.clock.now() - self._since_s >= _BACK_WITHIN_S:
+            self.feedback_message = self._done
+            return Status.SUCCESS
+        self.feedback_message = "place found; the head going back to its rest tilt"
+        return Status.RUNNING
+
+    def terminate(self, new_status: Status) -> None:
+        """Nothing to cancel: the head stays where it looks."""
