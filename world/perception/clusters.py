@@ -102,10 +102,35 @@ def above_plane_mask(
         & (height > settings.min_height_m)
         & (height < settings.max_height_m)
     )
-    support_xy = pts[support_inliers][:, :2]
+    support_xy = pts[_main_support(support_inliers)][:, :2]
     if support_xy.shape[0] < 3 or not np.any(mask):
         return np.zeros_like(mask)
     return mask & _over_support(pts[..., :2], support_xy, settings.support_margin_m)
+
+
+#: A patch of the plane's inliers counts as the support when it has at least this
+#: share of the largest patch's pixels.
+_SUPPORT_PATCH_FRACTION = 0.1
+
+
+def _main_support(support_inliers: NDArray[np.bool_]) -> NDArray[np.bool_]:
+    """The plane's inlier pixels that belong to the surface itself.
+
+    In a room, walls and the sides of furniture cross the plane's height: their
+    pixels at that height are inliers too, in thin lines far from the surface,
+    and with them in its hull a sofa's back would stand "on" the table. The
+    surface is the largest 8-connected patch of inliers in the image and every
+    patch at least :data:`_SUPPORT_PATCH_FRACTION` of its size (a top that an
+    object in front cuts in two).
+    """
+    count, labels, stats, _ = cv2.connectedComponentsWithStats(
+        support_inliers.astype(np.uint8), connectivity=8
+    )
+    if count <= 2:
+        return support_inliers
+    areas = stats[1:, cv2.CC_STAT_AREA]
+    keep = np.flatnonzero(areas >= _SUPPORT_PATCH_FRACTION * areas.max()) + 1
+    return np.isin(labels, keep)
 
 
 def _over_support(

@@ -38,6 +38,12 @@ class PlaneSearch:
         max_tilt_deg: largest angle between a plane's normal and world up [deg].
         min_fraction: smallest share of the valid points a supporting plane holds.
         max_planes: how many planes are searched, highest taken [-].
+        level_within_deg: a refitted plane tilted more than this [deg] has
+            mixed two surfaces at different heights (a table top and a sofa's
+            seat 4 cm lower behind it, seen at a grazing angle, fit one plane
+            1.7 degrees off level): it is fitted again from the horizontal band
+            at its inliers' most common height. Furniture is level; the Table 1
+            tables fit within 0.1 degrees.
     """
 
     __pydantic_config__ = SPEC_CONFIG
@@ -48,6 +54,7 @@ class PlaneSearch:
     max_tilt_deg: float = 10.0
     min_fraction: float = 0.05
     max_planes: int = 3
+    level_within_deg: float = 1.0
 
     def __post_init__(self) -> None:
         if self.iterations < 1 or self.sample_size < 3 or self.max_planes < 1:
@@ -56,6 +63,8 @@ class PlaneSearch:
             raise ValueError("inlier_distance_m > 0 and 0 < min_fraction < 1")
         if not 0.0 <= self.max_tilt_deg < 90.0:
             raise ValueError("max_tilt_deg must be in [0, 90)")
+        if not 0.0 < self.level_within_deg < 90.0:
+            raise ValueError("level_within_deg must be in (0, 90)")
 
 
 @dataclass(frozen=True, slots=True, kw_only=True, eq=False)
@@ -158,6 +167,17 @@ def _refine(
     return plane, inliers
 
 
+#: Bin of the height histogram of :func:`_most_common_height` [m].
+_HEIGHT_BIN_M = 0.004
+
+
+def _most_common_height(z: NDArray[np.float64]) -> float:
+    """The centre of the fullest 4 mm bin of heights [m]."""
+    low = float(z.min())
+    bins = np.floor((z - low) / _HEIGHT_BIN_M).astype(np.intp)
+    return low + (float(np.argmax(np.bincount(bins))) + 0.5) * _HEIGHT_BIN_M
+
+
 def find_support_plane(
     points: NDArray[np.float64],
     rng: np.random.Generator,
@@ -187,6 +207,16 @@ def find_support_plane(
             break
         plane, inliers = _refine(points, *hypothesis, search.inlier_distance_m)
         inliers &= remaining
+        if float(plane.normal_world @ _UP) < math.cos(
+            math.radians(search.level_within_deg)
+        ) and np.any(inliers):
+            plane, inliers = _refine(
+                points,
+                _UP,
+                _most_common_height(points[inliers, 2]),
+                search.inlier_distance_m,
+            )
+            inliers &= remaining
         if np.count_nonzero(inliers) < need:
             break
         up = float(plane.normal_world @ _UP)
