@@ -57,8 +57,9 @@ class MoveToParams:
 
     Attributes:
         place: a named place of the room map (``start``, a surface's name, or
-            one of the scene's ``places``); or ``None`` with ``pose``.
-        pose: ``(x [m], y [m], yaw [deg])`` in the world, instead of a place.
+            one of the scene's ``places``).
+        pose: ``(x [m], y [m], yaw [deg])`` in the world: the goal instead of
+            ``place`` when given.
         robot_radius_m: the clearance the path keeps from everything [m]: the
             base disc's 0.219 m, the tucked arm and the grid's cell diagonal.
         margin_m: more clearance where the path has room for it [m].
@@ -73,7 +74,7 @@ class MoveToParams:
     """
 
     __pydantic_config__ = SPEC_CONFIG
-    place: str | None = None
+    place: str = "start"
     pose: tuple[float, float, float] | None = None
     robot_radius_m: float = 0.30
     margin_m: float = 0.08
@@ -88,9 +89,7 @@ class MoveToParams:
     replans: int = 2
 
     def __post_init__(self) -> None:
-        """Exactly one of ``place`` and ``pose``; ranges."""
-        if (self.place is None) == (self.pose is None):
-            raise ValueError("give exactly one of place and pose")
+        """Validate ranges."""
         if self.robot_radius_m <= 0.2 or self.margin_m < 0.0:
             raise ValueError("need robot_radius_m > 0.2 (the base) and margin_m >= 0")
         if self.watch_ahead_m <= 0.0 or self.min_blocking_returns < 1:
@@ -113,7 +112,7 @@ class MoveTo(Skill[MoveToParams]):
             raise SkillSetupError(self.name, "needs the robot's room map")
         self._map: RoomMap = room
         place = self.params.place
-        if place is not None and place not in room.places:
+        if self.params.pose is None and place not in room.places:
             raise SkillInputError(
                 self.name,
                 InputError(
@@ -131,7 +130,6 @@ class MoveTo(Skill[MoveToParams]):
         if self.params.pose is not None:
             x, y, yaw_deg = self.params.pose
             return float(x), float(y), math.radians(yaw_deg)
-        assert self.params.place is not None
         p = self._map.places[self.params.place]
         return p.x_m, p.y_m, math.radians(p.yaw_deg)
 
@@ -178,7 +176,7 @@ class MoveTo(Skill[MoveToParams]):
         return None
 
     def _where(self) -> str:
-        if self.params.place is not None:
+        if self.params.pose is None:
             return f"the place {self.params.place!r}"
         return f"the pose {self.params.pose}"
 

@@ -12,7 +12,7 @@
 name: fetch
 description: Bring the named object from one surface to another
 args:
-  object: mug              # the object id (configs/objects) to bring
+  object: mug              # the object id (configs/objects) to bring; a trial's object unless set
   from: dining_table       # the surface (a place of the room) it stands on
   to: counter              # the surface to put it on
 success: {fetched: {to: "{to}"}}

@@ -45,6 +45,7 @@ from executive.campaign.results import (
     read_results_checked,
     results_file,
 )
+from executive.campaign.rooms import is_room_campaign, room_lines
 from executive.campaign.spec import CampaignSpec
 from executive.trial.record import TrialError, TrialRecord
 
@@ -485,11 +486,18 @@ def write_report(
     lay = _layout(spec, cells, out_dir.name)
 
     lines = [f"# Campaign report: {lay.title}", ""]
-    lines.append(
-        f"{len(results)} trial records; success is judged by the referee (ground "
-        "truth: the object is held after the retreat and the robot did not hit the "
-        "table hard), as in the paper."
-    )
+    if is_room_campaign(results):
+        lines.append(
+            f"{len(results)} trial records; success is judged by the referee (ground "
+            "truth: where each object rests at the end, by the task's criterion; "
+            "no strong collision; the base touched nothing)."
+        )
+    else:
+        lines.append(
+            f"{len(results)} trial records; success is judged by the referee "
+            "(ground truth: the object is held after the retreat and the robot did "
+            "not hit the table hard), as in the paper."
+        )
     if read.damaged:
         lines.append(
             f"{len(read.damaged)} damaged line(s) of {RESULTS_FILE} skipped (line "
@@ -498,6 +506,7 @@ def write_report(
         )
     lines.append("")
     lines += _table_lines(cells, lay)
+    lines += room_lines(results)
     lines += provenance_lines(out_dir, finished(results))
     lines += _reason_lines(cells, lay)
     lines += _agreement_lines(results)

@@ -45,6 +45,9 @@ __all__ = ("load_trial_tree", "run_trial")
 def load_trial_tree(request: TrialRequest) -> TreeSpec:
     """Read and validate the request's tree with its arguments (no simulation).
 
+    A tree that declares an ``object`` argument gets the trial's object for it
+    unless the request sets it (``fetch.yaml`` looks for the object by name).
+
     Args:
         request: the trial.
 
@@ -54,7 +57,14 @@ def load_trial_tree(request: TrialRequest) -> TreeSpec:
     Raises:
         common.InputError: a bad task file or argument.
     """
-    return load_tree(request.task, registry=default_registry(), args=request.args_dict)
+    registry = default_registry()
+    args = request.args_dict
+    spec = load_tree(request.task, registry=registry, args=args)
+    if "object" in spec.args and "object" not in args:
+        spec = load_tree(
+            request.task, registry=registry, args={**args, "object": request.object}
+        )
+    return spec
 
 
 def _relative(path: Path) -> str:

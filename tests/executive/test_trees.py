@@ -529,4 +529,4 @@ def test_success_criterion_defaults_to_held_and_is_validated(tmp_path: Path) -> 
     with pytest.raises(TreeValueError) as info:
         load_tree(path, registry=STUBS)
     assert info.value.line == 2
-    assert info.value.choices == ("held", "placed")
+    assert info.value.choices == ("held", "placed", "fetched", "tidied")

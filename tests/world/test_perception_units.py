@@ -263,3 +263,55 @@ def test_the_image_borders_an_object_touches() -> None:
     top_left = np.array([[0, 0]], dtype=np.int32)
     assert image_borders_touched(top_left, shape, 2) == ("top", "left")
     assert image_borders_touched(np.zeros((0, 2), dtype=np.int32), shape, 2) == ()
+
+
+def test_a_plane_mixing_two_levels_is_fitted_again_level() -> None:
+    # A table top at 0.42 m seen from near, a seat 4 cm lower beyond it: with
+    # the band of a tilted plane the two fit one plane, about 2 degrees off.
+    rng = np.random.default_rng(4)
+    top = np.column_stack(
+        [
+            rng.uniform(0.9, 1.5, (6000, 1)),
+            rng.uniform(-0.5, 0.5, (6000, 1)),
+            np.full((6000, 1), 0.42),
+        ]
+    )
+    seat = np.column_stack(
+        [
+            rng.uniform(2.0, 2.9, (5000, 1)),
+            rng.uniform(-1.0, 1.0, (5000, 1)),
+            np.full((5000, 1), 0.38),
+        ]
+    )
+    points = np.vstack([top, seat]) + rng.normal(0.0, 0.002, (11000, 3))
+    mixed = PlaneSearch(level_within_deg=89.0)  # the refit off
+    found = find_support_plane(points, np.random.default_rng(0), mixed)
+    assert found is not None
+    tilt = math.degrees(math.acos(float(found[0].normal_world[2])))
+    assert tilt > 1.0  # the failure the refit answers
+    plane, inliers = find_support_plane(points, np.random.default_rng(0)) or (
+        None,
+        None,
+    )
+    assert plane is not None and inliers is not None
+    assert math.degrees(math.acos(float(plane.normal_world[2]))) < 0.3
+    assert plane.height_at(np.array([1.2, 0.0])) == pytest.approx(0.42, abs=PLANE_TOL_M)
+    assert inliers[:6000].mean() > 0.95 and inliers[6000:].mean() < 0.01
+    with pytest.raises(ValueError, match="level_within_deg"):
+        PlaneSearch(level_within_deg=0.0)
+
+
+def test_the_support_is_the_main_patch_of_inliers() -> None:
+    from world.perception.clusters import _main_support
+
+    mask = np.zeros((40, 60), dtype=bool)
+    mask[20:38, 5:55] = True  # the table top
+    mask[5, :] = True  # a wall crossing the plane's height: a thin line
+    mask[25:30, 58:60] = True  # a small patch beside the top, under a tenth
+    kept = _main_support(mask)
+    assert kept[20:38, 5:55].all()
+    assert not kept[5, :].any() and not kept[25:30, 58:60].any()
+    split = np.zeros((40, 60), dtype=bool)
+    split[20:38, 5:25] = True  # a top cut in two by an object in front
+    split[20:38, 35:55] = True
+    assert np.array_equal(_main_support(split), split)
