@@ -12,9 +12,11 @@ have turned in the hand) is on the plane: not beyond the surface's edge and not
 on another object (``place_target.footprint_problem``). The place point is at the
 height the object was held above its old surface, now above this one.
 
-Once the place is written the head goes back to ``rest_tilt_rad`` and the skill
-succeeds when it is there: tilted further down, the head's face is in the way of
-the forearm as the arm swings up to its preplace configuration.
+Once the place is written the head goes up to ``rest_tilt_rad`` (-0.2 rad) and
+the skill succeeds when it is there: tilted -0.45 rad or further down, the head's
+face is in the way of the forearm as the arm swings from ``go`` up to its preplace
+configuration (measured: 122 contact steps at -0.45 rad, none at -0.3 rad; the
+jolt shook a held roll of duct tape out of the fingers).
 
 Fails with ``not_detected`` when no tilt shows a surface with its near edge, and
 with ``unreachable`` when no spot of the row is free.
@@ -59,7 +61,8 @@ class PlaceOnParams:
             (``lateral_offset_m`` left of the base centre), in order [m].
         lateral_offset_m: the shoulder's offset left of the base centre [m].
         tilts_rad: head tilts to try in turn [rad].
-        rest_tilt_rad: the head's tilt once the place is found [rad].
+        rest_tilt_rad: the head's tilt once the place is found [rad]: clear of
+            the forearm's swing to the preplace configuration.
         pan_rad: head pan while looking [rad].
         settle_min_s, settle_max_s: the wait after moving the head [s].
         margin_m: the footprint checked is grown by this on every side [m].
@@ -73,7 +76,7 @@ class PlaceOnParams:
     lateral_m: tuple[float, ...] = (0.0, -0.15, 0.15, -0.30, 0.30, -0.45, 0.45)
     lateral_offset_m: float = 0.078
     tilts_rad: tuple[float, ...] = (-0.45, -0.65, -0.85)
-    rest_tilt_rad: float = -0.45
+    rest_tilt_rad: float = -0.2
     pan_rad: float = 0.0
     settle_min_s: float = 0.3
     settle_max_s: float = 1.5

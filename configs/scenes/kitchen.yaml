@@ -49,7 +49,7 @@ furniture:
 walls:
   size_m: [4.5, 4.6]
   center_xy_m: [0.95, -0.2]
-  height_m: 1.0
+  height_m: 2.4
 objects:
   # Clutter beside the object to fetch, and one object already on the counter.
   - {object: cup, on: dining_table, x_from_near_edge_m: [0.08, 0.30], y_m: [-0.45, 0.45]}

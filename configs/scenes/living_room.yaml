@@ -50,7 +50,7 @@ furniture:
 walls:
   size_m: [5.0, 5.0]
   center_xy_m: [0.75, 0.0]
-  height_m: 1.0
+  height_m: 2.4
 objects:
   - {object: mug, on: coffee_table, x_from_near_edge_m: [0.08, 0.30], y_m: [-0.38, 0.38]}
   - {object: noodle_box, on: coffee_table, x_from_near_edge_m: [0.08, 0.30], y_m: [-0.38, 0.38]}

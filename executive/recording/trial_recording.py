@@ -95,7 +95,12 @@ def open_trial_recording(
             SceneRecorder(recording, sim, referee, fine_period_s=params.period_s),
             SensingRecorder(recording, sim, robot.hsr, params, referee=referee),
             WorldRecorder(
-                recording, sim=sim, hsr=robot.hsr, trace=trace, params=params
+                recording,
+                sim=sim,
+                hsr=robot.hsr,
+                trace=trace,
+                params=params,
+                server=robot.server,
             ),
         )
     except BaseException:

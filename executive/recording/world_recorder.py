@@ -13,6 +13,9 @@ Logged (entity roots of :mod:`executive.recording.blueprint`):
   ``world/object/points`` and the estimated grasp point ``world/object/estimate``
   (the true pose beside it, ``world/object/true``, is logged by
   :class:`executive.recording.scene_recorder.SceneRecorder`);
+* at each base path goal (``move_to``, in a room): the path driven
+  ``world/navigation/path`` and the base laser's returns then
+  ``world/navigation/laser`` (what the plan took in besides the map);
 * when the run fails: the head camera's RGB and depth (``camera/rgb``,
   ``camera/depth``) and the scene's overview camera (``camera/overview``) at that
   moment, and the failure as text (``events/failures``, by the tree recorder).
@@ -20,6 +23,7 @@ Logged (entity roots of :mod:`executive.recording.blueprint`):
 
 from __future__ import annotations
 
+import numpy as np
 import py_trees
 import rerun as rr
 from py_trees.common import Access
@@ -43,7 +47,9 @@ from skills.plan_grasp import GraspPlan
 from skills.target import Target
 from world import HSR, Sim
 from world.robot.names import ARM_JOINTS, HEAD_JOINTS
+from world.wholebody.goals import BasePathGoal
 from world.wholebody.params import WholeBodyParams
+from world.wholebody.server import WholeBodyServer
 
 __all__ = ("WorldRecorder",)
 
@@ -52,6 +58,9 @@ _PLANNED_RGB = (80, 160, 255)
 _PLAN_RGB = (255, 200, 40)
 _EXECUTED_RGB = (255, 140, 0)
 _BASE_RGB = (120, 200, 120)
+#: A base path goal's path (move_to) and the base laser's returns.
+_NAV_RGB = (60, 200, 220)
+_LASER_RGB = (230, 60, 60)
 #: Axis colours of the hand path plot: planned light, executed dark, per axis.
 _AXIS_RGB = {
     "planned": ((255, 150, 150), (150, 220, 150), (150, 170, 255)),
@@ -73,6 +82,7 @@ class WorldRecorder:
             this recorder, so it has the tick's samples).
         params: the whole-body server's parameters (``sigma_low``,
             ``sigma_high``).
+        server: the whole-body server (its base path goals), or ``None``.
     """
 
     def __init__(
@@ -83,8 +93,11 @@ class WorldRecorder:
         hsr: HSR,
         trace: MotionTrace,
         params: WholeBodyParams,
+        server: WholeBodyServer | None = None,
     ) -> None:
         self._rec = recording
+        self._server = server
+        self._path_goal: object | None = None
         self._sim = sim
         self._hsr = hsr
         self._trace = trace
@@ -107,6 +120,7 @@ class WorldRecorder:
         self._base = []
         self._target = None
         self._plan = None
+        self._path_goal = None
         self._rec.stream.log(
             f"{WORLD}/base/position",
             rr.Points3D.from_fields(colors=_BASE_RGB, radii=0.02),
@@ -138,6 +152,10 @@ class WorldRecorder:
             if isinstance(target, Target) and target is not self._target:
                 self._target = target
                 self._log_target(target, record.sim_time_s)
+        goal = None if self._server is None else self._server.goal
+        if isinstance(goal, BasePathGoal) and goal is not self._path_goal:
+            self._path_goal = goal
+            self._log_base_path(goal, record.sim_time_s)
         if self._blackboard.exists("plan"):
             plan = self._blackboard.get("plan")
             if (
@@ -165,6 +183,25 @@ class WorldRecorder:
             )
         if result.failure is not None:
             self._log_cameras()
+
+    def _log_base_path(self, goal: BasePathGoal, time_s: float) -> None:
+        """The path a base goal drives, and the laser's returns as it starts."""
+        self._rec.set_time(time_s)
+        self._rec.path3d(
+            f"{WORLD}/navigation/path",
+            [[x, y, 0.02] for x, y in goal.waypoints_xy_m],
+            color=_NAV_RGB,
+        )
+        scan = self._hsr.laser_scan()
+        points = scan.points_world()
+        if len(points):
+            z = np.full((len(points), 1), scan.sensor_height_m)
+            self._rec.points3d(
+                f"{WORLD}/navigation/laser",
+                np.hstack([points, z]),
+                colors=_LASER_RGB,
+                radii_m=0.01,
+            )
 
     def _log_plan(self, plan: GraspPlan) -> None:
         """The chosen approach's checked path and grasp point, and the ranking."""

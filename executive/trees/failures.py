@@ -8,8 +8,10 @@ After every tick the runner asks two questions of the tree:
   a selector recovers from, for the log.
 - when the root has failed, which failure caused it (:func:`find_failure`): the
   chain of FAILURE nodes from the root down, following each composite's
-  ``current_child`` (the child that decided its status) and each decorator's
-  child; the deepest typed failure on that chain wins. A failure recovered by a
+  ``current_child`` (the child that decided its status; for a selector, its last
+  child whose branch recorded a typed failure, so a condition tried after a
+  failed branch does not hide it) and each decorator's child; the deepest typed
+  failure on that chain wins. A failure recovered by a
   retry or a selector is not on that chain, so it never becomes the run's failure.
   A ``recover`` node that gave up is the exception: its failure (the original
   one, with the history of the recoveries tried) is the cause.
@@ -25,7 +27,7 @@ from collections.abc import Iterable
 
 from py_trees.behaviour import Behaviour
 from py_trees.common import Status
-from py_trees.composites import Composite
+from py_trees.composites import Composite, Selector
 from py_trees.decorators import Decorator
 
 from skills.failure import Failure, FailureReason, FailureSource, node_path
@@ -66,11 +68,15 @@ def fresh_failures(nodes: Iterable[Behaviour], now_s: float) -> tuple[Failure, .
     return tuple(f for f in found if f is not None and not f.history)
 
 
-def failure_chain(root: Behaviour) -> tuple[Behaviour, ...]:
+def failure_chain(root: Behaviour, now_s: float | None = None) -> tuple[Behaviour, ...]:
     """Return the FAILURE nodes from ``root`` down to the deepest cause.
 
     Args:
         root: a node whose status is FAILURE.
+        now_s: this tick's sim time [s]; with it, a failed selector's cause is
+            its last child whose branch recorded a typed failure on this tick
+            (a condition that fails after it, such as ``failed_with``, is a
+            branch not taken and records none); without it, its last child.
 
     Returns:
         ``root`` first; empty when ``root`` has not failed.
@@ -79,8 +85,13 @@ def failure_chain(root: Behaviour) -> tuple[Behaviour, ...]:
     node: Behaviour | None = root
     while node is not None and node.status == Status.FAILURE:
         chain.append(node)
-        node = _cause(node)
+        node = _cause(node, now_s)
     return tuple(chain)
+
+
+def _typed_below(node: Behaviour, now_s: float) -> bool:
+    """Whether a typed failure of this tick lies on ``node``'s failure chain."""
+    return any(typed_failure(n, now_s) is not None for n in failure_chain(node, now_s))
 
 
 def find_failure(root: Behaviour, now_s: float) -> Failure | None:
@@ -95,7 +106,7 @@ def find_failure(root: Behaviour, now_s: float) -> Failure | None:
         the :func:`failure_chain`, or an ``unspecified`` failure at its deepest
         node when no node on it recorded a reason.
     """
-    chain = failure_chain(root)
+    chain = failure_chain(root, now_s)
     if not chain:
         return None
     for node in chain:
@@ -121,9 +132,14 @@ def find_failure(root: Behaviour, now_s: float) -> Failure | None:
     )
 
 
-def _cause(node: Behaviour) -> Behaviour | None:
+def _cause(node: Behaviour, now_s: float | None) -> Behaviour | None:
     if isinstance(node, Decorator):
         return node.decorated
+    if isinstance(node, Selector) and now_s is not None:
+        for child in reversed(node.children):
+            if child.status == Status.FAILURE and _typed_below(child, now_s):
+                return child
+        return node.current_child
     if isinstance(node, Composite):
         # On FAILURE a sequence keeps the failed child, a selector its last child
         # and a parallel the first failed child as current_child.

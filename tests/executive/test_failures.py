@@ -200,3 +200,34 @@ def test_chain_of_stock_behaviours() -> None:
         2.0,
     )
     assert find_failure(py_trees.behaviours.Success(name="ok"), 0.0) is None
+
+
+def test_a_condition_after_a_failed_branch_does_not_hide_its_reason(
+    tmp_path: Path,
+) -> None:
+    # tidy_table.yaml's round: the branch that moves an object, then the
+    # condition "the look found nothing"; when the branch fails for another
+    # reason the condition fails too, without a reason of its own.
+    path = write_tree(
+        tmp_path,
+        """
+        name: t
+        root:
+          selector: one_object
+          memory: true
+          children:
+            - sequence: move_one
+              memory: true
+              children:
+                - {skill: scripted, name: find}
+                - {skill: scripted, name: grasp, params: {script: [failure]}}
+            - failed_with: [not_detected]
+              node: find
+              name: table_clear
+        """,
+    )
+    result = run_tree(path)
+    assert result.status == Status.FAILURE
+    assert result.failure is not None
+    assert result.failure.reason is FailureReason.MISSED_GRASP
+    assert result.failure.node == "one_object/move_one/grasp"

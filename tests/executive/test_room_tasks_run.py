@@ -7,20 +7,35 @@ The default suite runs one fetch (``ci_scenario``); the tidy-up of three objects
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
 from common import REPO_ROOT
+from executive.recording.reader import RecordingReader
 from executive.trial import TrialRequest, run_trial
 from executive.trial.record import TrialRecord
 
 TASKS = REPO_ROOT / "configs" / "tasks"
 
 
-def _run(task: str, scene: str, obj: str, seed: int, budget_s: float) -> TrialRecord:
+def _run(
+    task: str,
+    scene: str,
+    obj: str,
+    seed: int,
+    *,
+    budget_s: float,
+    rrd: Path | None = None,
+) -> TrialRecord:
     return run_trial(
         TrialRequest(
-            task=TASKS / task, scene=scene, object=obj, seed=seed, budget_s=budget_s
+            task=TASKS / task,
+            scene=scene,
+            object=obj,
+            seed=seed,
+            budget_s=budget_s,
+            rrd=rrd,
         )
     )
 
@@ -36,8 +51,9 @@ def _assert_room_record(record: TrialRecord) -> None:
 
 @pytest.mark.slow
 @pytest.mark.ci_scenario
-def test_fetch_brings_the_mug_to_the_counter() -> None:
-    record = _run("fetch.yaml", "kitchen", "mug", 1, 300.0)
+def test_fetch_brings_the_mug_to_the_counter(tmp_path: Path) -> None:
+    rrd = tmp_path / "fetch.rrd"
+    record = _run("fetch.yaml", "kitchen", "mug", 1, budget_s=300.0, rrd=rrd)
     assert record.status == "success", record.failure
     assert record.referee.success, record.referee
     _assert_room_record(record)
@@ -48,13 +64,21 @@ def test_fetch_brings_the_mug_to_the_counter() -> None:
     assert where["noodle_box"] == ("dining_table", "dining_table")
     assert where["salt_box"] == ("counter", "counter")
     assert record.args == ()  # the tree's `object` came from the trial
+    # The recording shows the room, the paths driven and what the laser saw.
+    reader = RecordingReader(rrd)
+    paths = reader.entity_paths()
+    assert any("furniture_counter" in p for p in paths)
+    drives = reader.rows("world/navigation/path", "LineStrips3D:strips")
+    assert len(drives) >= 2  # to the table, to the counter
+    laser = reader.points("world/navigation/laser")
+    assert laser and len(laser[0][1]) > 100
 
 
 @pytest.mark.slow
 def test_fetch_finds_the_named_object_among_others() -> None:
     # The kitchen's clutter is the cup and the noodle box; as the trial's object
     # the noodle box replaces its entry, so the cup stands beside it.
-    record = _run("fetch.yaml", "kitchen", "noodle_box", 2, 300.0)
+    record = _run("fetch.yaml", "kitchen", "noodle_box", 2, budget_s=300.0)
     assert record.status == "success", record.failure
     assert record.referee.success, record.referee
     _assert_room_record(record)
@@ -65,7 +89,7 @@ def test_fetch_finds_the_named_object_among_others() -> None:
 
 @pytest.mark.slow
 def test_tidy_up_moves_all_three_objects() -> None:
-    record = _run("tidy_table.yaml", "living_room", "mug", 1, 600.0)
+    record = _run("tidy_table.yaml", "living_room", "mug", 1, budget_s=600.0)
     assert record.status == "success", record.failure
     assert record.referee.success, record.referee
     _assert_room_record(record)

@@ -12,7 +12,12 @@ path only needs positions. On an :class:`~world.navigation.grid.OccupancyGrid`:
    away from furniture where there is room to.
 3. The search itself is :func:`scipy.sparse.csgraph.dijkstra`: a well-kept, tested
    library does the search; this module only builds the graph (vectorised with
-   numpy, no Python loop over cells) and reads the path back.
+   numpy, no Python loop over cells) and reads the path back. A planning library
+   of its own was not taken: OMPL's sampling planners answer high-dimensional
+   problems (its Python wheels carry a large C++ build) and give no shortest path
+   on a 2-D map; the small grid A* packages on PyPI (``pathfinding`` and the like)
+   are pure Python, slower than scipy's compiled search on 40 000 cells, and would
+   be one more dependency for what scipy, already one, does.
 4. The cell path is shortened by line-of-sight shortcuts: a straight segment
    replaces a stretch of it when every cell the segment touches has a clearance of
    at least ``min(robot_radius_m + margin_m, least clearance along the stretch)``.

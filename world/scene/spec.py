@@ -297,7 +297,7 @@ class WallsSpec:
     __pydantic_config__ = SPEC_CONFIG
     size_m: tuple[_Length, _Length]
     center_xy_m: tuple[_Coord, _Coord] = (0.0, 0.0)
-    height_m: Annotated[float, Field(gt=0.1, le=5.0)] = 1.0
+    height_m: Annotated[float, Field(gt=0.1, le=5.0)] = 2.4
     thickness_m: Annotated[float, Field(gt=0.01, le=1.0)] = 0.1
     rgba: RGBA = (0.85, 0.84, 0.8, 1.0)
 

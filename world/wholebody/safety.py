@@ -6,7 +6,13 @@ sensor in the wrist, bumpers on the base and the efforts of its joints. The
 
 * the wrist force's change since the goal started (the hand or the fingers
   pressing on something; the start value holds the hand's and a held object's
-  weight, so they do not count);
+  weight, so they do not count). The sensor turns with the wrist, and a held
+  weight turns in its frame with it: a 0.5 kg salt box read 15 N, and the wrist
+  turning 0.55 rad as the hand moved in to place it changed the reading by 8 N
+  with nothing touched. So once the change in the sensor's frame passes half
+  the limit, it is taken in the arm's base frame instead (the sensor's
+  orientation from the joint encoders, :meth:`SafetyMonitor.wrist_change_N`),
+  where a held weight stays what it was;
 * the servo efforts of the arm lift and the shoulder (``arm_flex_joint``), which
   carry (the arm's weight being compensated by the robot's gravity model) only a
   held object, the arm's own acceleration and whatever the arm pushes on: the
@@ -41,10 +47,11 @@ from numpy.typing import NDArray
 from pydantic import Field
 
 from common import SPEC_CONFIG
-from world.robot.names import ARM_JOINTS, BASE_JOINTS
+from world.robot.names import ARM_JOINTS, BASE_JOINTS, FT_SITE
 
 if TYPE_CHECKING:
     from world.robot.hsr import HSR
+    from world.robot.kinematics import HSRKinematics
 
 __all__ = ("EaseOff", "SafetyLimits", "SafetyMonitor", "SafetyParams")
 
@@ -116,19 +123,46 @@ class SafetyMonitor:
     Args:
         hsr: the robot.
         limits: the goal kind's limits.
+        kinematics: the robot's model, to take the wrist force's change in the
+            base frame when it grows (``None``: in the sensor's frame only).
     """
 
-    def __init__(self, hsr: HSR, limits: SafetyLimits) -> None:
+    def __init__(
+        self,
+        hsr: HSR,
+        limits: SafetyLimits,
+        kinematics: HSRKinematics | None = None,
+    ) -> None:
         self._hsr = hsr
         self._limits = limits
+        self._kinematics = kinematics
         self._wrist0 = hsr.wrist_force_N().tolist()
+        self._wrist0_base: NDArray[np.float64] | None = None
+        if kinematics is not None:
+            self._wrist0_base = self._sensor_rotation() @ np.asarray(self._wrist0)
+
+    def _sensor_rotation(self) -> NDArray[np.float64]:
+        """The wrist sensor's orientation in the base frame, from the encoders."""
+        assert self._kinematics is not None
+        kin = self._kinematics
+        q = kin.configuration(dict(self._hsr.joint_state(ARM_JOINTS).positions))
+        T_world_sensor = kin.frame_pose(FT_SITE, q)
+        return np.asarray(T_world_sensor[:3, :3], dtype=np.float64)
 
     def wrist_change_N(self) -> float:
-        """How much the wrist force has changed since the goal started [N]."""
+        """How much the wrist force has changed since the goal started [N].
+
+        In the sensor's frame; past half the limit (and with the kinematics), in
+        the arm's base frame, where a held weight does not turn with the wrist.
+        """
         fx, fy, fz = self._hsr.wrist_force_N().tolist()
         x0, y0, z0 = self._wrist0
         dx, dy, dz = fx - x0, fy - y0, fz - z0
-        return math.sqrt(dx * dx + dy * dy + dz * dz)
+        change = math.sqrt(dx * dx + dy * dy + dz * dz)
+        if self._wrist0_base is None or change <= 0.5 * self._limits.wrist_force_N:
+            return change
+        now = self._sensor_rotation() @ np.array([fx, fy, fz])
+        return float(np.linalg.norm(now - self._wrist0_base))
 
     def check(self) -> str | None:
         """The reason to stop now, with the sensed value and its limit, or ``None``."""

@@ -225,7 +225,7 @@ class WholeBodyServer:
             if isinstance(goal, ArmConfigurationGoal)
             else safety.moving
         )
-        self._monitor = SafetyMonitor(self._hsr, limits)
+        self._monitor = SafetyMonitor(self._hsr, limits, self._context.kinematics)
         self._history.clear()
         self._history.record()
         finish = executor.start(self._hsr.time_s)
