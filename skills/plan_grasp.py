@@ -1125,7 +1125,7 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         forward: FloatArray,
         stand: FloatArray,
     ) -> list[Obstacle]:
-        """The perceived table top (a slab from the near edge) and the object's box.
+        """The perceived table top (a slab), the object's and its neighbours' boxes.
 
         The slab is ``_SLAB_M`` thick below the detected top, ``table_depth_m`` deep
         from the seen near edge and 2 m wide: the robot sees the top, not the
@@ -1154,8 +1154,19 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
             np.asarray(box.size_m),
             float(box.yaw_rad),
         )
+        # The other objects seen on the surface (a room's clutter) are obstacles
+        # along the whole path, the move in too.
+        neighbours = [
+            box_obstacle(
+                f"neighbour_{k}",
+                np.asarray(o.center_world),
+                np.asarray(o.size_m),
+                float(o.yaw_rad),
+            )
+            for k, o in enumerate(detection.others)
+        ]
         felt = self._felt_obstacle()
-        return [table, obj] if felt is None else [table, obj, felt]
+        return [table, obj, *neighbours] + ([] if felt is None else [felt])
 
     def _felt_obstacle(self) -> Obstacle | None:
         """The cube around where the hand felt the latest collision, if any."""

@@ -19,7 +19,8 @@ time per trial and the trials with whole-body motion.
 ``paired`` gives, per pair ``A:B``, the exact McNemar test on the same seeds;
 ``reasons`` per campaign and surface the referee's failure reasons and the robot's
 safety stops; ``planning`` per campaign what ``plan_grasp`` predicted against what
-happened.
+happened; ``rooms`` per room campaign (tidy-up, fetch) the task's completion,
+objects moved, time, navigation collisions and the referee's reasons.
 
 ``python -m executive.campaign.docs_numbers`` rewrites the blocks of
 docs/campaigns.md; ``--check`` exits 1 when they differ from the results (the test
@@ -222,6 +223,35 @@ def _recovery(root: Path, names: Sequence[str]) -> str:
     return "\n".join(rows) + "\n"
 
 
+def _rooms(root: Path, names: Sequence[str]) -> str:
+    """Per room campaign: complete, objects moved, time, collisions, reasons."""
+    rows = [
+        "| campaign | complete (95 % interval) | objects moved | sim time per trial "
+        "[s] | navigation collisions | false successes | the referee's reasons |",
+        "| --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    for name in names:
+        records = finished(_records(root, name))
+        n = len(records)
+        won = sum(r.referee.success for r in records)
+        to_move = sum(r.referee.objects_to_move or 0 for r in records)
+        moved = (
+            f"{sum(r.referee.objects_moved or 0 for r in records)} / {to_move}"
+            if to_move
+            else "-"
+        )
+        sim = np.array([r.sim_time_s for r in records]) if records else np.zeros(1)
+        bumps = sum(r.referee.navigation_collisions or 0 for r in records)
+        false = sum(r.succeeded and not r.referee.success for r in records)
+        reasons = Counter(r.referee_reason for r in records if not r.referee.success)
+        rows.append(
+            f"| `{name}` | {_interval(won, n)} | {moved} "
+            f"| {sim.mean():.0f} (max {sim.max():.0f}) | {bumps} | {false} "
+            f"| {', '.join(f'{k} {v}' for k, v in reasons.most_common()) or '-'} |"
+        )
+    return "\n".join(rows) + "\n"
+
+
 _REASONS = ("collision", "slip", "not_grasped")
 _KINDS = {
     "table": _table,
@@ -229,6 +259,7 @@ _KINDS = {
     "reasons": _reasons,
     "planning": _planning,
     "recovery": _recovery,
+    "rooms": _rooms,
 }
 
 

@@ -214,6 +214,15 @@ def test_identifies_each_object_among_several(
     # Without a target the largest object is reported, with its label.
     largest = identifier.detect(frame, rng=np.random.default_rng(1))
     assert isinstance(largest, Detection) and largest.label in LAYOUT
+    # The others on the surface come with it (a grasp's neighbours).
+    assert len(largest.others) == len(LAYOUT) - 1
+    # "Any object, nearest first": the one nearest a point, by the truth.
+    for name in LAYOUT:
+        body = sim.data.xpos[sim.index.body_id(name)]
+        near = identifier.detect(
+            frame, rng=np.random.default_rng(1), nearest_to_xy=(body[0], body[1])
+        )
+        assert isinstance(near, Detection) and near.label == name
 
 
 def test_empty_table_is_not_detected(

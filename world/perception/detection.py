@@ -89,6 +89,8 @@ class Detection:
         cut_off: the image borders the object's pixels touch (``"top"``,
             ``"bottom"``, ``"left"``, ``"right"``): part of it may lie outside
             the view, and its box is then short on that side.
+        others: the boxes of the other objects on the surface in view (the
+            neighbours a grasp must not hit).
     """
 
     time_s: float
@@ -105,6 +107,7 @@ class Detection:
     points_world: NDArray[np.float64]
     rgb: NDArray[np.uint8]
     cut_off: tuple[str, ...] = ()
+    others: tuple[OrientedBox, ...] = ()
 
     def __post_init__(self) -> None:
         for name in ("position_world", "centroid_world", "points_world", "rgb"):

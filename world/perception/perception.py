@@ -332,4 +332,5 @@ class Perception:
             cut_off=image_borders_touched(
                 c.pixels_uv, frame.depth_m.shape, p.pixel_stride
             ),
+            others=tuple(o.box for o in seg.candidates if o is not c),
         )
