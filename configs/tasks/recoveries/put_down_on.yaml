@@ -3,8 +3,7 @@
 # (place_on: it looks at the surface and takes the first free spot of a row along
 # its near edge), the arm to the preplace configuration before the base drives in,
 # align, check the hold, place, retreat. A collision while placing is withdrawn
-# from and the place looked for again; an object that does not stand (knocked
-# over) is picked up again and set down again.
+# from (the arm folded) and a place looked for again, the spots aside first.
 name: put_down_on
 description: Find a free place on the surface ahead, set the held object down, retreat
 args:
@@ -38,12 +37,19 @@ root:
         sequence: withdraw_and_place
         memory: true
         children:
+          # the arm folds first: held up in the preplace configuration the
+          # object's top is in the head's view, the highest plane there, and
+          # would be taken for the surface
           - skill: retreat
             name: back_off
-            params: {lift_m: 0.0, back_m: 0.25, configuration: preplace_high}
+            params: {lift_m: 0.0, back_m: 0.25, configuration: go}
           - skill: place_on
             name: place_on_again
             params: {lateral_m: [-0.15, 0.15, -0.30, 0.30, 0.0]}
+          - skill: pregrasp
+            name: preplace_again
+            params: {high: preplace_high}
+            in: {target: place_target}
           - skill: align
             name: align_again
             in: {target: place_target}
