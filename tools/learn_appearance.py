@@ -8,12 +8,13 @@ writes configs/perception/appearance.yaml, which every rig's perception loads
 campaigns' trial seeds' streams (executive/trial/seeds.py): the robot learns its
 objects before it is asked for them, as a real robot would.
 
-    .venv/bin/python tools/learn_appearance.py [--views 4] [--seed 20261221]
+    .venv/bin/python tools/learn_appearance.py [--views 4] [--seed 20261221] [--out F]
 """
 
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 import numpy as np
 
@@ -39,6 +40,7 @@ def main() -> None:
     parser.add_argument(
         "--seed", type=int, default=20261221, help="seeds the placements"
     )
+    parser.add_argument("--out", type=Path, default=OUT, help="the model file to write")
     args = parser.parse_args()
     objects = available_objects()
     views = render_training_views(
@@ -53,8 +55,8 @@ def main() -> None:
             f"{', '.join(SCENES)}"
         ),
     )
-    path = model.save(OUT)
-    print(f"wrote {path.relative_to(REPO_ROOT)}: {len(model.objects)} objects")
+    path = model.save(args.out)
+    print(f"wrote {path}: {len(model.objects)} objects")
 
 
 if __name__ == "__main__":

@@ -2,9 +2,9 @@
 
 :func:`world.build_scene` puts one object on the table. :func:`build_arrangement`
 starts from its uncompiled model (:func:`world.scene.compose.compose_spec`) and adds
-more
-objects as free bodies, built from their object files the same way (one geom per
-primitive of :func:`world.scene.shapes.expand_shape`, the file's colour and friction).
+more objects as free bodies, built from their object files the same way
+(:func:`world.scene.compose.add_object`: one geom per primitive, the file's colour,
+friction and contact settings).
 The first object is the Sim's own (``Scene.obj``); every object starts parked on
 the floor behind the robot, out of the head camera's view, and
 :func:`arrange_objects` puts the chosen ones on the table.
@@ -16,15 +16,14 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-import mujoco
 import numpy as np
 
 from world.errors import WorldConfigError
 from world.robot.spec import RobotSpec, load_robot_spec
-from world.scene.compose import Scene, compose_spec, table_pose
+from world.scene.compose import Scene, add_object, compose_spec, table_pose
 from world.scene.objects import ObjectSpec, load_object_spec
 from world.scene.placement import ObjectPlacement, placement_pose
-from world.scene.shapes import expand_shape, lowest_point_m, primitive_volume_m3
+from world.scene.shapes import expand_shape, lowest_point_m
 from world.scene.spec import SceneSpec, load_scene_spec
 from world.sim import Sim
 
@@ -34,12 +33,6 @@ __all__ = ("Arrangement", "arrange_objects", "build_arrangement", "parking_pose"
 #: spaced along y so that they do not touch.
 _PARK_X_M = -3.0
 _PARK_SPACING_M = 0.4
-
-_GEOM = {
-    "box": mujoco.mjtGeom.mjGEOM_BOX,
-    "cylinder": mujoco.mjtGeom.mjGEOM_CYLINDER,
-    "sphere": mujoco.mjtGeom.mjGEOM_SPHERE,
-}
 
 
 @dataclass(frozen=True, slots=True, kw_only=True, eq=False)
@@ -102,7 +95,7 @@ def build_arrangement(
     pos, quat = parking_pose(0, specs[0])
     first.pos, first.quat = pos, quat
     for index, obj in enumerate(specs[1:], start=1):
-        _add_free_object(spec, obj, *parking_pose(index, obj), specs[0].name)
+        add_object(spec, scene_spec, obj, pos=parking_pose(index, obj)[0])
     try:
         model = spec.compile()
     except ValueError as exc:
@@ -123,38 +116,6 @@ def build_arrangement(
         sensors=sensors,
     )
     return Arrangement(scene=compiled, objects=specs)
-
-
-def _add_free_object(
-    spec: mujoco.MjSpec,
-    obj: ObjectSpec,
-    pos: list[float],
-    quat: list[float],
-    like: str,
-) -> None:
-    """Add ``obj`` as a free body whose geoms copy the contact settings of ``like``."""
-    template = spec.geom(f"{like}_geom_0")
-    parts = expand_shape(obj.shape)
-    volumes = [primitive_volume_m3(p) for p in parts]
-    body = spec.worldbody.add_body(name=obj.name, pos=pos, quat=quat)
-    body.add_freejoint(name=f"{obj.name}_joint")
-    for i, (part, volume) in enumerate(zip(parts, volumes, strict=True)):
-        body.add_geom(
-            name=f"{obj.name}_geom_{i}",
-            type=_GEOM[part.type],
-            size=list(part.size) + [0.0] * (3 - len(part.size)),
-            pos=list(part.pos),
-            quat=list(part.quat),
-            mass=obj.mass_kg * volume / sum(volumes),
-            rgba=list(obj.rgba),
-            friction=list(obj.friction),
-            condim=obj.condim,
-            priority=template.priority,
-            solref=list(template.solref),
-            solimp=list(template.solimp),
-            contype=template.contype,
-            conaffinity=template.conaffinity,
-        )
 
 
 def arrange_objects(

@@ -54,6 +54,7 @@ __all__ = (
     "RoomObject",
     "Scene",
     "SensorNames",
+    "add_object",
     "build_scene",
     "compile_scene",
     "compose_spec",
@@ -322,7 +323,7 @@ def footprint_radius_m(obj: ObjectSpec) -> float:
     """
     radius = 0.0
     for part in expand_shape(obj.shape):
-        w, x, y, _ = part.quat
+        _, x, y, _ = part.quat
         upright = abs(x) < 1e-9 and abs(y) < 1e-9
         if part.type == "sphere":
             extent = part.size[0]
@@ -330,7 +331,6 @@ def footprint_radius_m(obj: ObjectSpec) -> float:
             extent = math.hypot(*part.size[:2]) if upright else math.hypot(*part.size)
         else:
             extent = part.size[0] if upright else math.hypot(*part.size[:2])
-        del w
         radius = max(radius, math.hypot(part.pos[0], part.pos[1]) + extent)
     return radius
 
@@ -395,9 +395,11 @@ def compose_spec(
     _add_table(spec, scene)
     obstacle_sensors = _add_obstacles(spec, scene)
     furniture = _add_furniture(spec, scene)
-    _add_object(spec, scene, obj)
-    for index, extra in enumerate(room_objects(scene, obj)):
-        _add_object(spec, scene, extra.spec, body=extra.body, park_index=index + 1)
+    add_object(spec, scene, obj)
+    # A room's other objects wait on the floor far behind the robot, apart.
+    for index, extra in enumerate(room_objects(scene, obj), start=1):
+        park = [-40.0, 0.5 * index, -extra.bottom_m + 0.001]
+        add_object(spec, scene, extra.spec, body=extra.body, pos=park)
     _add_overview_camera(spec, scene)
     sensors = SensorNames(
         robot_obstacles=obstacle_sensors,
@@ -645,30 +647,33 @@ def _add_furniture(spec: mujoco.MjSpec, scene: SceneSpec) -> tuple[str, ...]:
     return tuple(bodies)
 
 
-def _add_object(
+def add_object(
     spec: mujoco.MjSpec,
     scene: SceneSpec,
     obj: ObjectSpec,
     *,
     body: str | None = None,
-    park_index: int = 0,
+    pos: list[float] | None = None,
 ) -> None:
-    """Add an object as a free body (``body``: its name, default the object id).
+    """Add an object as a free body, with the contact settings of its file.
 
-    The trial's object waits above the table centre, a room's other objects on
-    the floor far behind the robot, spaced apart; ``Sim.reset`` places them.
+    Args:
+        spec: the model being composed.
+        scene: gives the table and the timestep.
+        obj: the object.
+        body: its body's name (default: the object id).
+        pos: where it waits until a reset places it [m] (default: above the
+            table's centre).
     """
     name = body or obj.name
     parts = expand_shape(obj.shape)
     volumes = [primitive_volume_m3(p) for p in parts]
     total = sum(volumes)
-    if park_index == 0:
+    if pos is None:
         pos = [
             *scene.table.center_xy_m,
             scene.table.top_height_m - lowest_point_m(parts) + 0.05,
         ]
-    else:
-        pos = [-40.0, 0.5 * park_index, -lowest_point_m(parts) + 0.001]
     body_spec = spec.worldbody.add_body(name=name, pos=pos)
     body_spec.add_freejoint(name=f"{name}_joint")
     timestep = scene.physics.timestep_s
