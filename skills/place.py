@@ -188,7 +188,10 @@ def standing_problem(
 
     The object nearest the place point must be there and have the extents it had
     when it was picked up (longer and shorter footprint side, height): an object
-    on its side swaps its height with a footprint side.
+    on its side swaps its height with a footprint side. An object as high as one
+    of its footprint sides (within ``size_tolerance_m``: a mug, a cup) is checked
+    by its height alone: its extents cannot tell it standing from lying, and its
+    footprint changes with the view.
 
     Args:
         seen: the segmentation of the view around the place point.
@@ -218,7 +221,13 @@ def standing_problem(
     size = np.asarray(seen.candidates[nearest].box.size_m, dtype=np.float64)
     picked = np.asarray(picked_size_m, dtype=np.float64)
     allowed = np.maximum(size_tolerance * picked, size_tolerance_m)
-    if np.any(np.abs(size - picked) > allowed):
+    checked = np.abs(size - picked) > allowed
+    if np.any(np.abs(picked[:2] - picked[2]) <= size_tolerance_m):
+        # As high as it is wide (a mug, a cup): on its side it shows the same
+        # extents, and standing its footprint changes with the view (a mug's
+        # handle seen or not: 82 -> 107 mm): only the height tells anything.
+        checked[:2] = False
+    if np.any(checked):
         return (
             f"it looks {_mm(size)} (long x short x high), it was {_mm(picked)} "
             "when picked up"

@@ -53,7 +53,10 @@ CLAIMS = {
     "demos": ("demos/*.yaml", "demos/**/*.csv"),
     "campaigns": ("campaigns/*.yaml",),
     "approaches": ("approaches/*.yaml",),
+    "perception": ("perception/*.yaml",),
 }
+#: The room a task with ``move_to`` is set up in (its places are that room's).
+ROOM_OF_TASK = {"fetch.yaml": "kitchen", "tidy_table.yaml": "living_room"}
 #: A placed object rests on the table top: its lowest point within this of the
 #: top after the scene's settle time [m] (measured < 1 mm for every object).
 REST_TOL_M = 0.003
@@ -101,6 +104,8 @@ def rig() -> Iterator[Rig]:
 
 @_params("tasks")
 def test_task_loads_builds_and_sets_up(path: Path, rig: Rig) -> None:
+    if path.name in ROOM_OF_TASK:
+        rig = cached_rig(ROOM_OF_TASK[path.name], "mug")
     registry = default_registry()
     # A recovery subtree runs after a detection (and a grasp): its tree provides
     # the target (and the grip width).
@@ -128,6 +133,14 @@ def test_task_loads_builds_and_sets_up(path: Path, rig: Rig) -> None:
     rig.sim.reset(0)
     for node in nodes:
         node.setup(context=context)
+
+
+@_params("perception")
+def test_appearance_model_knows_every_object(path: Path) -> None:
+    from world.perception import AppearanceModel
+
+    model = AppearanceModel.load(path)
+    assert set(model.object_ids) == set(available_objects())
 
 
 # --------------------------------------------------------- scenes, objects

@@ -258,6 +258,19 @@ def test_standing_problem(seen: Segmentation, says: str | None) -> None:
         assert problem is not None and says in problem
 
 
+def test_a_mug_is_judged_by_its_height() -> None:
+    # The tidy-up's mug, standing, its handle seen now and not when picked up.
+    mug = np.array([0.082, 0.077, 0.084])
+    standing = _seen(_candidate((0.6, 0.0, 0.8), (0.107, 0.077, 0.084)))
+    assert standing_problem(standing, POINT, mug, **CHECK) is None
+    # A mug whose height is gone (upside down in a bowl, crushed) still fails...
+    low = _seen(_candidate((0.6, 0.0, 0.8), (0.082, 0.077, 0.04)))
+    assert standing_problem(low, POINT, mug, **CHECK) is not None
+    # ... and a box's footprint is still checked.
+    wide = _seen(_candidate((0.61, 0.0, 0.775), (0.18, 0.10, 0.07)))
+    assert standing_problem(wide, POINT, PICKED, **CHECK) is not None
+
+
 def test_standing_problem_out_of_view() -> None:
     gone = NotDetected(
         reason=NotDetectedReason.NO_SUPPORT, message="no plane", time_s=0
