@@ -23,6 +23,7 @@ def test_the_docs_carry_every_kind_of_block_on_committed_results() -> None:
         "reasons",
         "planning",
         "recovery",
+        "rooms",
     }
     for _kind, what in blocks:
         for name in re.split(r"[\s:]+", what.strip()):

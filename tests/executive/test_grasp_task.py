@@ -203,7 +203,7 @@ def test_lucy_run_writes_json_rrd_and_picture(tmp_path: Path) -> None:
             ["run", "nope.yaml", "--scene", "dining_table", "--object", "mug"],
             "not found",
         ),
-        (["run", str(GRASP), "--scene", "kitchen", "--object", "mug"], "kitchen"),
+        (["run", str(GRASP), "--scene", "attic", "--object", "mug"], "attic"),
         (["run", str(GRASP), "--scene", "dining_table", "--object", "vase"], "vase"),
         (
             [

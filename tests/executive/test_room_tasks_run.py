@@ -66,7 +66,7 @@ def test_fetch_brings_the_mug_to_the_counter(tmp_path: Path) -> None:
     assert record.args == ()  # the tree's `object` came from the trial
     # The recording shows the room, the paths driven and what the laser saw.
     reader = RecordingReader(rrd)
-    paths = reader.entity_paths()
+    paths = reader.entity_paths
     assert any("furniture_counter" in p for p in paths)
     drives = reader.rows("world/navigation/path", "LineStrips3D:strips")
     assert len(drives) >= 2  # to the table, to the counter

@@ -519,9 +519,9 @@ CASES: list[Case] = [
     view_scene("scene-not-mapping", "- a\n- b\n", ("mapping",)),
     Case(
         "scene-unknown-name",
-        ("view", "--scene", "kitchen", "--object", "mug", "--out", "{dir}/v.png"),
+        ("view", "--scene", "attic", "--object", "mug", "--out", "{dir}/v.png"),
         {},
-        ("unknown scene 'kitchen'", "dining_table"),
+        ("unknown scene 'attic'", "dining_table"),
     ),
     # --------------------------------------------------------------- objects
     view_object(
@@ -636,8 +636,8 @@ CASES: list[Case] = [
     ),
     campaign_case(
         "campaign-unknown-scene",
-        _campaign().replace("[dining_table, coffee_table]", "[dining_table, kitchen]"),
-        ("unknown scene 'kitchen'",),
+        _campaign().replace("[dining_table, coffee_table]", "[dining_table, attic]"),
+        ("unknown scene 'attic'",),
         "c.yaml:3",
     ),
     campaign_case(
@@ -772,9 +772,9 @@ CASES: list[Case] = [
     run_case("run-png-no-folder", ("--png", "{dir}/nowhere/r.png"), ("--png",)),
     Case(
         "run-unknown-scene",
-        ("run", str(CONFIGS / TASK), "--scene", "kitchen", "--object", "mug"),
+        ("run", str(CONFIGS / TASK), "--scene", "attic", "--object", "mug"),
         {},
-        ("unknown scene 'kitchen'",),
+        ("unknown scene 'attic'",),
     ),
     Case(
         "run-unknown-object",
@@ -882,8 +882,8 @@ CASES: list[Case] = [
     ),
     campaign_case(
         "campaign-reference-scene",
-        _campaign().replace("coffee_table: 10}", "kitchen: 10}"),
-        ("kitchen",),
+        _campaign().replace("coffee_table: 10}", "attic: 10}"),
+        ("attic",),
         "c.yaml:8",
     ),
     campaign_case(
@@ -898,8 +898,8 @@ CASES: list[Case] = [
     Case(
         "demo-spec-unknown-scene",
         ("demo", "record", "{dir}/d.yaml", "--out", "{dir}/d.csv"),
-        {"d.yaml": _sub(DEMO, "scene: dining_table", "scene: kitchen")},
-        ("unknown scene 'kitchen'",),
+        {"d.yaml": _sub(DEMO, "scene: dining_table", "scene: attic")},
+        ("unknown scene 'attic'",),
         "d.yaml",
     ),
     Case(

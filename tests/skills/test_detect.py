@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -9,7 +10,9 @@ import py_trees
 import pytest
 from py_trees.common import Status
 
+from executive.runner import SimClock
 from executive.trial.rig import Rig
+from skills.context import SkillContext
 from skills.detect import Detect, DetectParams
 from skills.errors import SkillSetupError
 from skills.failure import FailureReason
@@ -25,6 +28,7 @@ from tests.skills.robot_rig import (
     load_one_skill,
     one_skill_tree,
 )
+from world.perception import Perception
 
 #: The dining table's top [m] (configs/scenes/dining_table.yaml) and its near edge,
 #: x in the world [m].
@@ -124,10 +128,15 @@ def test_preempted_while_looking_leaves_the_robot_safe(rig: Rig) -> None:
 
 
 def test_naming_an_object_needs_an_appearance_model(rig: Rig) -> None:
-    driver = SkillDriver(rig, seed=0)
-    assert rig.robot.perception.appearance is None
+    # The shipped rig's perception has the learned model; a robot without one
+    # cannot be asked for an object by name.
+    assert rig.robot.perception.appearance is not None
+    blind = dataclasses.replace(rig.robot, perception=Perception())
+    context = SkillContext(
+        clock=SimClock(rig.sim), rng=np.random.default_rng(0), robot=blind
+    )
     with pytest.raises(SkillSetupError, match="appearance model"):
-        driver.setup(Detect(params=DetectParams(object="noodle_box")))
+        Detect(params=DetectParams(object="noodle_box")).setup(context=context)
 
 
 def test_params_validate() -> None:

@@ -7,7 +7,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from world.robot.readings import JointState
 from world.wholebody.safety import SafetyLimits, SafetyMonitor
 
 LIMITS = SafetyLimits(
@@ -33,12 +32,8 @@ class _Robot:
         weight_base = np.array([0.0, 0.0, -WEIGHT_N])
         return _rot_y(self.angle).T @ (weight_base + self.push_base)
 
-    def joint_state(self, names: tuple[str, ...]) -> JointState:
-        return JointState(
-            time_s=0.0,
-            positions=dict.fromkeys(names, self.angle),
-            velocities=dict.fromkeys(names, 0.0),
-        )
+    def joint_positions(self, names: tuple[str, ...]) -> np.ndarray:
+        return np.full(len(names), self.angle)
 
 
 class _Kinematics:

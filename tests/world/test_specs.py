@@ -159,7 +159,7 @@ def test_a_variation_overrides_only_what_it_names(tmp_path: Path) -> None:
 
 
 def test_extends_of_an_unknown_scene_lists_the_scenes(tmp_path: Path) -> None:
-    path = _write(tmp_path, "room.yaml", "extends: kitchen\n")
+    path = _write(tmp_path, "room.yaml", "extends: attic\n")
     with pytest.raises(ConfigError) as info:
         load_scene_spec(path)
     assert "dining_table" in info.value.choices

@@ -137,17 +137,18 @@ class SafetyMonitor:
         self._limits = limits
         self._kinematics = kinematics
         self._wrist0 = hsr.wrist_force_N().tolist()
+        # The arm at the start, for the sensor's orientation then (computed only
+        # when a large change needs it).
+        self._arm0 = hsr.joint_positions(ARM_JOINTS).copy()
         self._wrist0_base: NDArray[np.float64] | None = None
-        if kinematics is not None:
-            self._wrist0_base = self._sensor_rotation() @ np.asarray(self._wrist0)
 
-    def _sensor_rotation(self) -> NDArray[np.float64]:
-        """The wrist sensor's orientation in the base frame, from the encoders."""
+    def _sensor_rotation(self, arm: NDArray[np.float64]) -> NDArray[np.float64]:
+        """The wrist sensor's orientation in the base frame for these arm joints."""
         assert self._kinematics is not None
         kin = self._kinematics
-        q = kin.configuration(dict(self._hsr.joint_state(ARM_JOINTS).positions))
-        T_world_sensor = kin.frame_pose(FT_SITE, q)
-        return np.asarray(T_world_sensor[:3, :3], dtype=np.float64)
+        q = kin.configuration(dict(zip(ARM_JOINTS, arm.tolist(), strict=True)))
+        T_base_sensor = kin.frame_pose(FT_SITE, q)
+        return np.asarray(T_base_sensor[:3, :3], dtype=np.float64)
 
     def wrist_change_N(self) -> float:
         """How much the wrist force has changed since the goal started [N].
@@ -159,9 +160,14 @@ class SafetyMonitor:
         x0, y0, z0 = self._wrist0
         dx, dy, dz = fx - x0, fy - y0, fz - z0
         change = math.sqrt(dx * dx + dy * dy + dz * dz)
-        if self._wrist0_base is None or change <= 0.5 * self._limits.wrist_force_N:
+        if self._kinematics is None or change <= 0.5 * self._limits.wrist_force_N:
             return change
-        now = self._sensor_rotation() @ np.array([fx, fy, fz])
+        if self._wrist0_base is None:
+            self._wrist0_base = self._sensor_rotation(self._arm0) @ np.asarray(
+                self._wrist0
+            )
+        arm = self._hsr.joint_positions(ARM_JOINTS)
+        now = self._sensor_rotation(arm) @ np.array([fx, fy, fz])
         return float(np.linalg.norm(now - self._wrist0_base))
 
     def check(self) -> str | None:
