@@ -14,8 +14,8 @@ Logged (entity roots of :mod:`executive.recording.blueprint`):
   (the true pose beside it, ``world/object/true``, is logged by
   :class:`executive.recording.scene_recorder.SceneRecorder`);
 * at each base path goal (``move_to``, in a room): the path driven
-  ``world/navigation/path`` and the base laser's returns then
-  ``world/navigation/laser`` (what the plan took in besides the map);
+  ``world/navigation/path`` and the returns of the latest laser scan the robot
+  took (the one it planned with) ``world/navigation/laser``;
 * when the run fails: the head camera's RGB and depth (``camera/rgb``,
   ``camera/depth``) and the scene's overview camera (``camera/overview``) at that
   moment, and the failure as text (``events/failures``, by the tree recorder).
@@ -192,7 +192,11 @@ class WorldRecorder:
             [[x, y, 0.02] for x, y in goal.waypoints_xy_m],
             color=_NAV_RGB,
         )
-        scan = self._hsr.laser_scan()
+        # The scan the robot planned with; a scan of the recorder's own would
+        # draw laser noise and shift the robot's next scans.
+        scan = self._hsr.last_laser_scan
+        if scan is None:
+            return
         points = scan.points_world()
         if len(points):
             z = np.full((len(points), 1), scan.sensor_height_m)

@@ -72,6 +72,9 @@ def test_fetch_brings_the_mug_to_the_counter(tmp_path: Path) -> None:
     assert len(drives) >= 2  # to the table, to the counter
     laser = reader.points("world/navigation/laser")
     assert laser and len(laser[0][1]) > 100
+    # Recording only reads: the same trial unrecorded computes the same.
+    plain = _run("fetch.yaml", "kitchen", "mug", 1, budget_s=300.0)
+    assert plain.comparable() | {"rrd": None} == record.comparable() | {"rrd": None}
 
 
 @pytest.mark.slow

@@ -318,6 +318,7 @@ class HSR:
         self._sensing_seed = seed
         self._sensing_rng = np.random.default_rng(seed)
         self._laser_rng = np.random.default_rng(laser_seed_sequence(seed))
+        self._last_laser: LaserScan | None = None
 
     def rgbd(self) -> RGBDFrame:
         """Capture one head RGB-D frame (renders the current state).
@@ -359,9 +360,20 @@ class HSR:
         The range noise is drawn from the laser's sensing stream
         (:meth:`seed_sensing`).
         """
-        return self._laser.scan(
+        scan = self._laser.scan(
             self._sim.data, self._laser_rng, time_s=self._sim.time_s
         )
+        self._last_laser = scan
+        return scan
+
+    @property
+    def last_laser_scan(self) -> LaserScan | None:
+        """The latest scan :meth:`laser_scan` returned, or ``None`` since a restart.
+
+        What a recorder logs without drawing laser noise of its own, which would
+        shift the robot's next scans.
+        """
+        return self._last_laser
 
     # ------------------------------------------------------------- commands
     def command_base_velocity(
