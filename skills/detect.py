@@ -27,23 +27,15 @@ from common import SPEC_CONFIG
 from skills.context import RobotHandles, SkillContext
 from skills.errors import SkillSetupError
 from skills.failure import FailureReason
+from skills.head import head_at, head_settled
 from skills.keys import TARGET_POSE
 from skills.skill import Skill
 from skills.target import Target
 from world.perception import CentroidCorrection, Detection, look_at
 from world.perception.edge import near_edge_distance_m
-from world.robot.names import HEAD_JOINTS
 from world.robot.readings import RGBDFrame
 
 __all__ = ("Detect", "DetectParams")
-
-#: The head counts as still below this joint speed [rad/s].
-_HEAD_STILL_RADPS = 0.02
-#: After a centred look the head counts as back within this of the sweep's
-#: angles [rad] ...
-_HEAD_AT_RAD = 0.03
-#: ... and the skill stops waiting for it after this long [s].
-_BACK_WITHIN_S = 4.0
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -147,22 +139,20 @@ class Detect(Skill[DetectParams]):
 
     def _head_back(self) -> bool:
         """Whether the head is at the sweep's angles (or has had long enough)."""
-        if self.context.clock.now() - self._since_s >= _BACK_WITHIN_S:
-            return True
-        want = (self.params.pan_rad, self.params.tilts_rad[self._tilt])
-        have = self._robot.hsr.joint_positions(HEAD_JOINTS)
-        return all(
-            abs(float(h) - w) < _HEAD_AT_RAD for h, w in zip(have, want, strict=True)
+        return head_at(
+            self._robot.hsr,
+            self.params.pan_rad,
+            self.params.tilts_rad[self._tilt],
+            self.context.clock.now() - self._since_s,
         )
 
     def _settled(self) -> bool:
-        elapsed = self.context.clock.now() - self._since_s
-        if elapsed < self.params.settle_min_s:
-            return False
-        if elapsed >= self.params.settle_max_s:
-            return True
-        speeds = self._robot.hsr.joint_velocities(HEAD_JOINTS)
-        return bool(max(abs(float(v)) for v in speeds) < _HEAD_STILL_RADPS)
+        return head_settled(
+            self._robot.hsr,
+            self.context.clock.now() - self._since_s,
+            self.params.settle_min_s,
+            self.params.settle_max_s,
+        )
 
     def update(self) -> Status:
         """Wait for the head, then capture and detect; try the next tilt if needed."""

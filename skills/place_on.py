@@ -33,22 +33,15 @@ from py_trees.common import Status
 from common import SPEC_CONFIG
 from skills.context import RobotHandles, SkillContext
 from skills.failure import FailureReason
+from skills.head import head_at, head_settled
 from skills.keys import PLACE_TARGET, TARGET_POSE
 from skills.place_target import PlaceTargetParams, footprint_problem
 from skills.skill import Skill
 from skills.target import Target
 from world.perception import NotDetected, OrientedBox
 from world.perception.edge import near_edge_distance_m
-from world.robot.names import HEAD_JOINTS
 
 __all__ = ("PlaceOn", "PlaceOnParams")
-
-#: The head counts as still below this joint speed [rad/s].
-_HEAD_STILL_RADPS = 0.02
-#: The head counts as back at its rest tilt within this [rad] ...
-_HEAD_AT_RAD = 0.03
-#: ... and the skill stops waiting for it after this long [s].
-_BACK_WITHIN_S = 4.0
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -133,13 +126,12 @@ class PlaceOn(Skill[PlaceOnParams]):
         self._since_s = self.context.clock.now()
 
     def _settled(self) -> bool:
-        elapsed = self.context.clock.now() - self._since_s
-        if elapsed < self.params.settle_min_s:
-            return False
-        if elapsed >= self.params.settle_max_s:
-            return True
-        speeds = self._robot.hsr.joint_velocities(HEAD_JOINTS)
-        return bool(max(abs(float(v)) for v in speeds) < _HEAD_STILL_RADPS)
+        return head_settled(
+            self._robot.hsr,
+            self.context.clock.now() - self._since_s,
+            self.params.settle_min_s,
+            self.params.settle_max_s,
+        )
 
     def update(self) -> Status:
         """Wait for the head, look, and write the first free spot."""
@@ -229,12 +221,12 @@ class PlaceOn(Skill[PlaceOnParams]):
 
     def _head_rested(self) -> Status:
         """SUCCESS once the head is back at its rest tilt (or has had long enough)."""
-        want = (self.params.pan_rad, self.params.rest_tilt_rad)
-        have = self._robot.hsr.joint_positions(HEAD_JOINTS)
-        back = all(
-            abs(float(h) - w) < _HEAD_AT_RAD for h, w in zip(have, want, strict=True)
-        )
-        if back or self.context.clock.now() - self._since_s >= _BACK_WITHIN_S:
+        if head_at(
+            self._robot.hsr,
+            self.params.pan_rad,
+            self.params.rest_tilt_rad,
+            self.context.clock.now() - self._since_s,
+        ):
             self.feedback_message = self._done
             return Status.SUCCESS
         self.feedback_message = "place found; the head going back to its rest tilt"
