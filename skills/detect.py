@@ -17,6 +17,7 @@ find it there: ``align`` and ``plan_grasp`` keep the base off the edge they know
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Literal
@@ -63,6 +64,13 @@ class DetectParams:
             below the earlier one is not taken: it left the table (fell to the
             floor or onto the robot) and an arm move planned for it would swing
             into the table [m]; ``None``: any surface.
+        same_object_m: looking again for the object nearest the old target
+            (the old target was chosen ``nearest``), the nearest object found
+            must be within this of where it was (horizontally) [m]: one farther
+            off is another object, and the one picked at has left the surface
+            (a missed grasp of the tidy-up's mug, seed 310, carried it off on the
+            fingers and dropped it on the floor; the noodle box, 0.20 m away,
+            was taken for it and the table later seen clear).
         recentre: look again with the object centred when a detection touches
             the image's border (off by default: the paper's pipeline and the
             baseline campaigns detect once; the planning trees turn it on).
@@ -81,6 +89,7 @@ class DetectParams:
     settle_min_s: float = 0.3
     settle_max_s: float = 1.5
     same_surface_m: float | None = None
+    same_object_m: float = 0.12
     recentre: bool = False
     find_edge: bool = False
     edge_tilt_rad: float = -1.0
@@ -91,6 +100,8 @@ class DetectParams:
             raise ValueError("tilts_rad needs at least one tilt")
         if not 0.0 <= self.settle_min_s <= self.settle_max_s:
             raise ValueError("need 0 <= settle_min_s <= settle_max_s")
+        if not 0.0 < self.same_object_m <= 1.0:
+            raise ValueError("same_object_m must be in (0, 1]")
 
 
 class Detect(Skill[DetectParams]):
@@ -302,17 +313,39 @@ class Detect(Skill[DetectParams]):
         )
 
     def _elsewhere(self, found: Detection) -> str | None:
-        """Why ``found`` is not taken (on another surface than before), or ``None``."""
+        """Why ``found`` is not taken, or ``None``.
+
+        On another surface than before (``same_surface_m``), or, looked for as
+        the object nearest the old target, too far from it (``same_object_m``).
+        """
+        if not self.has("target"):
+            return None
+        before = self.read("target", Target)
         limit = self.params.same_surface_m
-        if limit is None or not self.has("target"):
-            return None
-        before = self.read("target", Target).table_height_m
-        if abs(found.table_height_m - before) <= limit:
-            return None
-        return (
-            f"an object on a surface at {found.table_height_m:.2f} m, not on the "
-            f"table at {before:.2f} m where it was"
-        )
+        if (
+            limit is not None
+            and abs(found.table_height_m - before.table_height_m) > limit
+        ):
+            return (
+                f"an object on a surface at {found.table_height_m:.2f} m, not on the "
+                f"table at {before.table_height_m:.2f} m where it was"
+            )
+        wanted, nearest_to = self._wanted()
+        if (
+            wanted is None
+            and nearest_to is not None
+            and self.params.choose != "nearest"
+        ):
+            off = math.hypot(
+                float(found.position_world[0]) - nearest_to[0],
+                float(found.position_world[1]) - nearest_to[1],
+            )
+            if off > self.params.same_object_m:
+                return (
+                    f"the nearest object is {off:.2f} m from where the one picked at "
+                    f"was (another one: more than {self.params.same_object_m:.2f} m)"
+                )
+        return None
 
     def terminate(self, new_status: Status) -> None:
         """Nothing to cancel: the head simply stays where it looks."""

@@ -58,7 +58,8 @@ class GraspParams:
             duration from the distance.
         min_approach_s: shortest primitive duration [s].
         insert_speed_mps: peak hand speed of the final straight move [m/s].
-        open_width_m: opening before the approach [m] (0.137 m is fully open).
+        open_width_m: opening before the approach [m] (0.137 m is fully open); a
+            grasp plan's pre-shape (``plan_grasp``) opens less.
         effort_N: grip force per finger [N] (``None``: the robot file's default).
         grip_settle_s: longest wait for the fingers to come to rest [s].
         min_width_m: an opening below this after closing means the gripper closed
@@ -116,6 +117,7 @@ class Grasp(SequencedSkill[GraspParams]):
         target = self.read("target", Target)
         hsr = self.robot.hsr
         plan = current_plan(self, target)
+        opening = p.open_width_m
         if plan is not None:
             motion: MotionSource | str = DMPStepper(
                 self.robot.library.primitive(plan.primitive).subset(("x", "y", "z"))
@@ -124,6 +126,9 @@ class Grasp(SequencedSkill[GraspParams]):
             orientation = np.array(plan.orientation_world)
             pre_point = np.array(plan.approach_point_world)
             offset_m = float(np.linalg.norm(grasp_point - pre_point))
+            # A hand pre-shaped between neighbours opens only as far as planned.
+            if plan.open_width_m is not None:
+                opening = plan.open_width_m
         else:
             motion = choose_motion(
                 self.robot.library,
@@ -186,8 +191,8 @@ class Grasp(SequencedSkill[GraspParams]):
         return (
             WaitStep(
                 "open",
-                lambda: hsr.command_gripper_width(p.open_width_m),
-                until=lambda: hsr.gripper_width_m() > 0.95 * p.open_width_m,
+                lambda: hsr.command_gripper_width(opening),
+                until=lambda: hsr.gripper_width_m() > 0.95 * opening,
                 max_s=2.0,
             ),
             GoalStep("approach", approach_goal),

@@ -8,9 +8,9 @@ that; the gripper checks it still holds the object (else ``slip``), then opens;
 the base backs away straight along the approach axis, the arm as it is,
 and after a drop comes back down to where it carried the object; the head looks
 at the place point and perception checks, from the camera alone, that an object
-stands there with the extents it had when it was picked up. Nothing there, or
-an object with other extents (a box on its side swaps its height with a
-footprint side), is ``knocked_over``.
+stands there as high as it was when picked up. Nothing there, or an object of
+another height (a box on its side swaps its height with a footprint side), is
+``knocked_over``.
 
 The check looks only at the points within ``view_radius_m`` of the place point
 and at the surface itself (a thin layer at the height detection measured): the
@@ -99,8 +99,8 @@ class PlaceParams:
             the place point [m].
         max_offset_m: the object must stand this close (horizontally) to the
             place point [m].
-        size_tolerance: each perceived extent (long side, short side, height)
-            may differ from the one seen at the pick-up by this share [-] ...
+        size_tolerance: the perceived height may differ from the one seen at
+            the pick-up by this share [-] ...
         size_tolerance_m: ... or by this much, whichever is larger [m].
         tolerance_m: position tolerance of the motions [m].
     """
@@ -186,12 +186,15 @@ def standing_problem(
 ) -> str | None:
     """Whether perception shows the object standing at the place point.
 
-    The object nearest the place point must be there and have the extents it had
-    when it was picked up (longer and shorter footprint side, height): an object
-    on its side swaps its height with a footprint side. An object as high as one
-    of its footprint sides (within ``size_tolerance_m``: a mug, a cup) is checked
-    by its height alone: its extents cannot tell it standing from lying, and its
-    footprint changes with the view.
+    The object nearest the place point must be there and as high as it was when
+    it was picked up: an object on its side or upside down swaps its height with
+    a footprint side (a box) or loses it (a bowl in a bowl, a crushed cup). The
+    footprint is not judged: the view at the pick-up may have seen the object
+    half hidden behind its neighbours (a salt box in the kitchen's clutter,
+    49 x 9 mm of its 90 x 55 mm), and a mug's changes with the view (its handle
+    seen or not: 82 -> 107 mm); lying, an object whose footprint side is as high
+    as it stands shows the same height and cannot be told from standing by its
+    extents either.
 
     Args:
         seen: the segmentation of the view around the place point.
@@ -199,7 +202,7 @@ def standing_problem(
         picked_size_m: its perceived extents when it was picked up (long side,
             short side, height), (3,) [m].
         max_offset_m: the nearest object must be this close horizontally [m].
-        size_tolerance: each extent may differ by this share of the picked one
+        size_tolerance: the height may differ by this share of the picked one
             [-] ...
         size_tolerance_m: ... or by this much, whichever is larger [m].
 
@@ -220,14 +223,8 @@ def standing_problem(
         return f"the nearest object is {offsets[nearest]:.3f} m from the place point"
     size = np.asarray(seen.candidates[nearest].box.size_m, dtype=np.float64)
     picked = np.asarray(picked_size_m, dtype=np.float64)
-    allowed = np.maximum(size_tolerance * picked, size_tolerance_m)
-    checked = np.abs(size - picked) > allowed
-    if np.any(np.abs(picked[:2] - picked[2]) <= size_tolerance_m):
-        # As high as it is wide (a mug, a cup): on its side it shows the same
-        # extents, and standing its footprint changes with the view (a mug's
-        # handle seen or not: 82 -> 107 mm): only the height tells anything.
-        checked[:2] = False
-    if np.any(checked):
+    allowed = max(size_tolerance * float(picked[2]), size_tolerance_m)
+    if abs(float(size[2]) - float(picked[2])) > allowed:
         return (
             f"it looks {_mm(size)} (long x short x high), it was {_mm(picked)} "
             "when picked up"

@@ -107,6 +107,8 @@ _FINGER_GEOMS = (
     "hand_r_distal_phalanx",
     "hand_r_finger_pad",
 )
+#: The obstacles made of the other objects seen on the surface are named so.
+_NEIGHBOUR = "neighbour_"
 
 
 #: The straight move in of an ``insert: vertical`` approach.
@@ -148,6 +150,10 @@ class PlanGraspParams:
             orientation this well [deg].
         tolerance_m: reach tolerance of the pregrasp and of the previewed goals [m].
         open_width_m: the finger opening on the approach, as ``grasp`` opens [m].
+        preshape_margins_m: when the open fingers would meet a neighbouring
+            object, the plan is made again with them opened only to the
+            object's perceived width across them plus each of these on each
+            side in turn (the pre-shape ``grasp`` then opens to) [m].
         limit_margin: a waypoint that needs the lift within this share of its
             range of a limit is unreachable: the servo would push on its stop [-].
         min_edge_distance_m: a base placed for the approach stays at least this
@@ -238,6 +244,7 @@ class PlanGraspParams:
     orientation_tolerance_deg: float = 10.0
     tolerance_m: float = 0.01
     open_width_m: float = 0.135
+    preshape_margins_m: tuple[float, ...] = (0.025, 0.015)
     limit_margin: float = 0.005
     min_edge_distance_m: float = 0.33
     low_min_edge_distance_m: float = 0.25
@@ -292,6 +299,10 @@ class PlanGraspParams:
             )
         if not 1 <= self.check_every <= 100:
             raise ValueError("check_every must be in [1, 100]")
+        if any(not 0.005 <= m <= 0.05 for m in self.preshape_margins_m) or list(
+            self.preshape_margins_m
+        ) != sorted(set(self.preshape_margins_m), reverse=True):
+            raise ValueError("preshape_margins_m must fall, each in [0.005, 0.05]")
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -345,6 +356,9 @@ class GraspPlan:
             the swing check added).
         swing: what the swing check changed (``"the lift raised first"``), or
             ``""``.
+        open_width_m: the finger opening ``grasp`` opens to before the approach
+            (a pre-shape narrower than fully open between neighbours), or
+            ``None`` for its own.
     """
 
     target: Target
@@ -361,6 +375,7 @@ class GraspPlan:
     tried: tuple[str, ...] = ()
     pregrasp_via: tuple[tuple[str, Mapping[str, float]], ...] = ()
     swing: str = ""
+    open_width_m: float | None = None
 
     def summary(self) -> dict[str, object]:
         """The plan as plain data, for the trial record."""
@@ -385,6 +400,12 @@ class GraspPlan:
             # only when the swing to the pregrasp was changed (so other records
             # compare as before)
             **({"swing": self.swing} if self.swing else {}),
+            # only for a pre-shaped hand (so other records compare as before)
+            **(
+                {"open_width_m": round(self.open_width_m, 4)}
+                if self.open_width_m is not None
+                else {}
+            ),
             "ranking": [
                 {
                     "approach": p.approach,
@@ -541,16 +562,42 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         The arm meeting the table (not the fingers): the grasp raised by each of
         ``raise_steps_m`` in turn. The path leaving the arm's reach (the hand too
         near the body on the way in): the base placed back by each of
-        ``back_steps_m``. The first feasible plan is kept, its prediction saying
-        what changed; the first plan when none is.
+        ``back_steps_m``. The open fingers meeting a neighbouring object: the
+        hand pre-shaped, opened only each of ``preshape_margins_m`` wider on
+        each side than the object across the fingers. The first feasible plan
+        is kept, its prediction saying what changed; the first plan when none
+        is.
         """
-        base = self.params.raise_grasp_m
+        p = self.params
+        base = p.raise_grasp_m
         first = self._plan_one(spec, target, surface, base, 0.0)
         prediction = first[0]
         if prediction.feasible:
             return first
-        variants: list[tuple[str, float, float]] = []
+        variants: list[tuple[str, float, float, float | None]] = []
+        geom, _, obstacle = prediction.closest.partition("/")
         if (
+            prediction.failure is FailureReason.PREDICTED_COLLISION
+            and geom in _FINGER_GEOMS
+            and obstacle.startswith(_NEIGHBOUR)
+        ):
+            detection = target.detection
+            assert detection is not None
+            across = width_across_fingers(
+                spec, detection, self.robot.hsr.base_pose().yaw_rad
+            )
+            for margin in p.preshape_margins_m:
+                narrow = across + 2.0 * margin
+                if narrow < p.open_width_m - 0.005:
+                    variants.append(
+                        (
+                            f"the hand pre-shaped, opened to {narrow * 100:.1f} cm",
+                            0.0,
+                            0.0,
+                            narrow,
+                        )
+                    )
+        elif (
             prediction.failure is FailureReason.PREDICTED_COLLISION
             and prediction.closest.endswith("/table")
             and not prediction.closest.startswith("fingers/")
@@ -563,22 +610,26 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
                 if higher <= height + 1e-6:
                     break  # the object has no room higher up
                 height = higher
-                variants.append((f"the grasp raised {step * 100:.0f} cm", step, 0.0))
+                variants.append(
+                    (f"the grasp raised {step * 100:.0f} cm", step, 0.0, None)
+                )
             # The forearm's height over the table changes with the arm's stretch.
             variants += [
-                (f"the base placed {back * 100:.0f} cm back", 0.0, back)
-                for back in self.params.back_steps_m
+                (f"the base placed {back * 100:.0f} cm back", 0.0, back, None)
+                for back in p.back_steps_m
             ]
         elif (
             prediction.failure is FailureReason.UNREACHABLE
             and prediction.message.startswith("the path ")
         ):
             variants = [
-                (f"the base placed {back * 100:.0f} cm back", 0.0, back)
-                for back in self.params.back_steps_m
+                (f"the base placed {back * 100:.0f} cm back", 0.0, back, None)
+                for back in p.back_steps_m
             ]
-        for change, rise, back in variants:
-            again = self._plan_one(spec, target, surface, base + rise, back)
+        for change, rise, back, opening in variants:
+            again = self._plan_one(
+                spec, target, surface, base + rise, back, open_width_m=opening
+            )
             if again[0].feasible:
                 noted = dataclasses.replace(
                     again[0],
@@ -614,6 +665,8 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         surface: str,
         raise_m: float,
         back_m: float,
+        *,
+        open_width_m: float | None = None,
     ) -> tuple[ApproachPrediction, GraspPlan | None]:
         p = self.params
         hsr = self.robot.hsr
@@ -653,6 +706,7 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
                     primitive=primitive,
                     path_world=scope["waypoints"],
                     pregrasp_via=scope["vias"],
+                    open_width_m=open_width_m,
                 )
             return (
                 ApproachPrediction(
@@ -676,7 +730,9 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
             dict(zip(BASE_JOINTS, (pose.x_m, pose.y_m, pose.yaw_rad), strict=True))
         )
         # The fingers open, as they are on the approach.
-        now[GRIPPER_JOINT] = hsr.spec.gripper.angle_for_width(p.open_width_m)
+        now[GRIPPER_JOINT] = hsr.spec.gripper.angle_for_width(
+            p.open_width_m if open_width_m is None else open_width_m
+        )
         here = now
         base_goal, now = self._place_base(
             spec, target, now, approach, rotation, back_m=back_m, surface=surface
@@ -888,6 +944,7 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
             path_world=waypoints,
             pregrasp_via=vias,
             swing=swing,
+            open_width_m=open_width_m,
         )
         return prediction, plan
 
@@ -1158,7 +1215,7 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         # along the whole path, the move in too.
         neighbours = [
             box_obstacle(
-                f"neighbour_{k}",
+                f"{_NEIGHBOUR}{k}",
                 np.asarray(o.center_world),
                 np.asarray(o.size_m),
                 float(o.yaw_rad),

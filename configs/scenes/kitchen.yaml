@@ -74,3 +74,8 @@ overview_camera:
   target_m: [1.0, -0.6, 0.5]
   fovy_deg: 60.0
 floor_size_m: [6.0, 6.0]
+# MuJoCo's no-slip solver (docs/world.md, "Physics"): a room's carries last
+# 10-25 s with turns, and the soft friction's slow creep walked a stress ball and a
+# duct tape roll out of a steady grip on the way (5 of the first 60 fetches).
+physics:
+  noslip_iterations: 5

@@ -10,6 +10,7 @@ import json
 from pathlib import Path
 
 import pytest
+from ruamel.yaml import YAML
 
 from common import REPO_ROOT
 from executive.recording.reader import RecordingReader
@@ -91,6 +92,17 @@ def test_fetch_finds_the_named_object_among_others() -> None:
 
 
 @pytest.mark.slow
+def test_a_soft_ball_stays_in_the_grip_on_the_way() -> None:
+    # Without the room's no-slip solver the stress ball of seed 203 crept out of
+    # the 10 N grip over the carry (the opening closing 49.6 -> 40.4 mm) and
+    # dropped as the base turned at the counter.
+    record = _run("fetch.yaml", "kitchen", "stress_ball", 203, budget_s=300.0)
+    assert record.status == "success", record.failure
+    assert record.referee.success, record.referee
+    _assert_room_record(record)
+
+
+@pytest.mark.slow
 def test_tidy_up_moves_all_three_objects() -> None:
     record = _run("tidy_table.yaml", "living_room", "mug", 1, budget_s=600.0)
     assert record.status == "success", record.failure
@@ -101,3 +113,79 @@ def test_tidy_up_moves_all_three_objects() -> None:
     # The last round looked and found the table clear.
     last = record.failures_seen[-1]
     assert last.reason == "not_detected" and last.node.endswith("find_nearest")
+
+
+def _tight_kitchen(folder: Path) -> Path:
+    """The kitchen with the salt box to pick and the noodle box just left of it.
+
+    The noodle box stands 10 cm nearer the robot and 13.5 cm to the left (the
+    placement's free-space check allows no nearer), the cup far to the right.
+    """
+    yaml = YAML()
+    scene = yaml.load((REPO_ROOT / "configs" / "scenes" / "kitchen.yaml").read_text())
+    scene["name"] = "kitchen_tight"
+    scene["objects"] = [
+        {
+            "object": "noodle_box",
+            "on": "dining_table",
+            "x_from_near_edge_m": [0.10, 0.10],
+            "y_m": [0.135, 0.135],
+        },
+        {
+            "object": "cup",
+            "on": "dining_table",
+            "x_from_near_edge_m": [0.2, 0.2],
+            "y_m": [-0.4, -0.4],
+        },
+    ]
+    scene["placement"]["x_from_near_edge_m"] = [0.2, 0.2]
+    scene["placement"]["y_m"] = [0.0, 0.0]
+    path = folder / "kitchen_tight.yaml"
+    with path.open("w") as out:
+        yaml.dump(scene, out)
+    return path
+
+
+def _pick_in(
+    folder: Path, scene: Path, planner: str, *, plan_only: bool
+) -> TrialRecord:
+    """Drive to the dining table, find the salt box, align, plan (and pick it up)."""
+    tree = folder / f"pick_{len(list(folder.iterdir()))}.yaml"
+    steps = ["pregrasp", "grasp", "retreat", "object_held"]
+    tree.write_text(
+        "name: pick_in_kitchen\n"
+        "root:\n"
+        "  sequence: s\n"
+        "  memory: true\n"
+        "  children:\n"
+        "    - skill: move_to\n"
+        "      params: {place: dining_table}\n"
+        "    - skill: detect\n"
+        "      params: {object: salt_box, recentre: true, find_edge: true}\n"
+        "    - skill: align\n"
+        "    - skill: plan_grasp\n"
+        f"      params: {{approaches: [sideways, sideways_tilted]{planner}}}\n"
+        + ("" if plan_only else "".join(f"    - skill: {s}\n" for s in steps))
+    )
+    return run_trial(
+        TrialRequest(task=tree, scene=str(scene), object="salt_box", seed=1)
+    )
+
+
+def test_the_hand_is_pre_shaped_between_neighbours(tmp_path: Path) -> None:
+    scene = _tight_kitchen(tmp_path)
+    # Fully open, the left finger meets the noodle box in the sweep ...
+    wide = _pick_in(tmp_path, scene, ", preshape_margins_m: []", plan_only=True)
+    assert wide.failure is not None and wide.failure.reason == "predicted_collision"
+    assert "distal_phalanx meets the neighbour_" in wide.failure.message
+    # ... opened only 2.5 or 1.5 cm wider than the box on each side, it passes,
+    # the plan carries the opening, and `grasp` picks the box up with it.
+    narrow = _pick_in(tmp_path, scene, "", plan_only=False)
+    assert narrow.succeeded, narrow.failure
+    plan = narrow.grasp_plan
+    assert plan is not None
+    assert 0.06 < plan["open_width_m"] < 0.11
+    assert "the hand pre-shaped, opened to" in plan["ranking"][0]["message"]
+    assert narrow.referee.success, narrow.referee  # held, judged by ground truth
+    where = {body: end for body, _, end in narrow.referee.objects}
+    assert where["noodle_box"] == "dining_table"

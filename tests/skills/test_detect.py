@@ -144,6 +144,9 @@ def test_params_validate() -> None:
         DetectParams(tilts_rad=())
     with pytest.raises(ValueError, match="settle_min_s <= settle_max_s"):
         DetectParams(settle_min_s=2.0, settle_max_s=1.0)
+    for bad in (0.0, 1.5):
+        with pytest.raises(ValueError, match="same_object_m"):
+            DetectParams(same_object_m=bad)
 
 
 def test_params_from_yaml(tmp_path: Path) -> None:
@@ -187,6 +190,41 @@ def test_an_object_on_another_surface_than_before_is_not_taken(rig: Rig) -> None
     py_trees.blackboard.Blackboard.set("/" + TARGET_POSE, before)
     again = Detect(params=DetectParams(tilts_rad=(-0.45,), same_surface_m=0.05))
     assert driver.run_skill(again) == Status.SUCCESS
+
+
+def test_looking_again_for_the_nearest_object_takes_only_one_near_the_old(
+    rig: Rig,
+) -> None:
+    # A tidy-up's recovery looks again for the object nearest the one it was
+    # picking (the old target chosen `nearest`): an object 0.3 m from where that
+    # one was is another one, and is refused ...
+    driver = SkillDriver(rig, seed=0)
+    assert driver.run_skill(Detect(params=DetectParams(choose="nearest"))) == (
+        Status.SUCCESS
+    )
+    before = driver.target()
+    assert before.chosen == "nearest"
+    gone = dataclasses.replace(
+        before, position_world=before.position_world + np.array([0.0, 0.3, 0.0])
+    )
+    py_trees.blackboard.Blackboard.set("/" + TARGET_POSE, gone)
+    again = Detect(params=DetectParams(tilts_rad=(-0.45,)))
+    assert driver.run_skill(again) == Status.FAILURE
+    failure = again.failure
+    assert failure is not None and failure.reason is FailureReason.NOT_DETECTED
+    assert "0.30 m from where the one picked at was" in failure.message
+    # ... one 5 cm off (pushed by the fingers) is taken again.
+    pushed = dataclasses.replace(
+        before, position_world=before.position_world + np.array([0.05, 0.0, 0.0])
+    )
+    py_trees.blackboard.Blackboard.set("/" + TARGET_POSE, pushed)
+    assert driver.run_skill(Detect(params=DetectParams(tilts_rad=(-0.45,)))) == (
+        Status.SUCCESS
+    )
+    # A first look for the nearest object is not held to an old target.
+    py_trees.blackboard.Blackboard.set("/" + TARGET_POSE, gone)
+    first = Detect(params=DetectParams(choose="nearest", tilts_rad=(-0.45,)))
+    assert driver.run_skill(first) == Status.SUCCESS
 
 
 def test_an_object_cut_off_by_the_image_border_is_looked_at_again(rig: Rig) -> None:

@@ -266,9 +266,18 @@ def test_a_mug_is_judged_by_its_height() -> None:
     # A mug whose height is gone (upside down in a bowl, crushed) still fails...
     low = _seen(_candidate((0.6, 0.0, 0.8), (0.082, 0.077, 0.04)))
     assert standing_problem(low, POINT, mug, **CHECK) is not None
-    # ... and a box's footprint is still checked.
-    wide = _seen(_candidate((0.61, 0.0, 0.775), (0.18, 0.10, 0.07)))
-    assert standing_problem(wide, POINT, PICKED, **CHECK) is not None
+
+
+def test_a_footprint_half_hidden_at_the_pick_up_does_not_count() -> None:
+    # The kitchen's salt box, seen half hidden behind the noodle box when picked
+    # up, then whole where it stands: its height tells it stands ...
+    picked = np.array([0.049, 0.009, 0.140])
+    whole = _seen(_candidate((0.6, 0.0, 0.81), (0.082, 0.049, 0.143)))
+    assert standing_problem(whole, POINT, picked, **CHECK) is None
+    # ... and lying on its long side, 55 mm high, it does not.
+    lying = _seen(_candidate((0.6, 0.0, 0.77), (0.140, 0.090, 0.055)))
+    problem = standing_problem(lying, POINT, picked, **CHECK)
+    assert problem is not None and "140 x 90 x 55" in problem
 
 
 def test_standing_problem_out_of_view() -> None:

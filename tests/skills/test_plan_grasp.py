@@ -168,6 +168,10 @@ def test_plan_grasp_params_validate() -> None:
             PlanGraspParams(**bad_pinch)  # type: ignore[arg-type]
     with pytest.raises(ValueError, match="back_steps_m must rise"):
         PlanGraspParams(back_steps_m=(0.1, 0.05))
+    assert PlanGraspParams(preshape_margins_m=()).preshape_margins_m == ()
+    for bad_margins in ((0.015, 0.025), (0.0,), (0.1,), (0.02, 0.02)):
+        with pytest.raises(ValueError, match="preshape_margins_m must fall"):
+            PlanGraspParams(preshape_margins_m=bad_margins)
 
 
 def test_the_flat_sponge_is_planned_as_a_pinch_from_above(tmp_path: Path) -> None:
