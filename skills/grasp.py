@@ -192,7 +192,8 @@ class Grasp(SequencedSkill[GraspParams]):
             WaitStep(
                 "open",
                 lambda: hsr.command_gripper_width(opening),
-                until=lambda: hsr.gripper_width_m() > 0.95 * opening,
+                # within 5 %: from either side (a pre-shape may close the hand)
+                until=lambda: abs(hsr.gripper_width_m() - opening) < 0.05 * opening,
                 max_s=2.0,
             ),
             GoalStep("approach", approach_goal),
