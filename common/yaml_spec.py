@@ -8,12 +8,14 @@ allowed ones.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import difflib
 import functools
 import re
 import types
 import typing
+from collections import OrderedDict
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any, TypeVar
@@ -68,6 +70,15 @@ _PLAIN_TAGS = frozenset(
 #: Characters YAML does not allow in a document (the C0 controls but tab, LF, CR).
 _CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f]")
 
+#: Documents parsed in this process, by their text (most recently used last).
+#: Every trial loads its task tree again, and a room task's tree with its
+#: recovery subtrees is 36 files: 0.52 s of ruamel parsing each time, against
+#: 3.4 ms for copying a parsed document (docs/speed.md). Keyed by the text, a
+#: changed file is parsed again; each caller gets its own deep copy (line
+#: numbers included), so no caller sees another's changes.
+_PARSED: OrderedDict[str, Any] = OrderedDict()
+_PARSED_MAX = 256
+
 
 def load_yaml(path: str | Path, *, what: str = "file") -> Any:
     """Read a YAML file, keeping line numbers; bad input never crashes or hangs.
@@ -98,6 +109,19 @@ def load_yaml(path: str | Path, *, what: str = "file") -> Any:
         )
     text = _read_text(path, what)
     _check_text(text, path, what)
+    parsed = _PARSED.get(text)
+    if parsed is not None:
+        _PARSED.move_to_end(text)
+        return copy.deepcopy(parsed)
+    data = _parse(text, path, what)
+    _PARSED[text] = data
+    if len(_PARSED) > _PARSED_MAX:
+        _PARSED.popitem(last=False)
+    return copy.deepcopy(data)
+
+
+def _parse(text: str, path: Path, what: str) -> Any:
+    """The document in ``text`` (of ``path``), checked; see :func:`load_yaml`."""
     yaml = YAML(typ="rt")
     try:
         _check_events(yaml, text, path, what)

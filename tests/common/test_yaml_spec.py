@@ -88,3 +88,25 @@ def test_empty_file(tmp_path: Path) -> None:
     path = _write(tmp_path, "")
     with pytest.raises(ConfigError, match="is empty"):
         load_yaml(path)
+
+
+def test_a_file_read_again_is_an_equal_document_of_its_own(tmp_path: Path) -> None:
+    # Parsed documents are kept by their text: a second read is a copy, with the
+    # lines, that the first reader's changes do not reach.
+    path = _write(tmp_path, "name: a\nparts:\n  - {width_m: 1, kind: box}\n")
+    first = load_yaml(path)
+    first["parts"][0]["width_m"] = 9
+    first["extra"] = 1
+    second = load_yaml(path)
+    assert second == {"name": "a", "parts": [{"width_m": 1, "kind": "box"}]}
+    assert second.lc.key("parts") == (1, 0)  # line 2 (0-based 1), column 1
+    assert second["parts"][0].lc.key("kind") == (2, 17)
+    assert second is not load_yaml(path)
+    # An edited file is read again.
+    path.write_text("name: b\nparts: []\n")
+    assert load_yaml(path) == {"name": "b", "parts": []}
+    # A file that does not parse fails every time, not only the first.
+    path.write_text("name: [\n")
+    for _ in range(2):
+        with pytest.raises(ConfigError, match="not valid YAML"):
+            load_yaml(path)
