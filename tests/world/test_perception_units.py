@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 
@@ -159,6 +160,36 @@ def test_appearance_model_identifies_saves_and_loads(tmp_path: Path) -> None:
     with pytest.raises(UnknownNameError) as info:
         model.require("mug")
     assert isinstance(info.value, InputError) and "red_box" in str(info.value)
+
+
+def _mixed(
+    hues: dict[int, float], extents: tuple[float, float, float]
+) -> AppearanceFeatures:
+    hist = np.zeros(math.prod(HISTOGRAM_BINS), np.float32)
+    for hue_bin, share in hues.items():
+        hist[hue_bin * HISTOGRAM_BINS[1] * HISTOGRAM_BINS[2] + 5] = share
+    return AppearanceFeatures(histogram=hist, extents_m=np.array(extents))
+
+
+def test_an_object_seen_in_part_is_judged_by_lower_bounds() -> None:
+    # The kitchen's case: a tall can with its top out of view (0.213 of its
+    # 0.25 m) looks as high as a box of another colour.
+    model = learn_appearance(
+        [
+            ("box", _mixed({1: 1.0}, (0.07, 0.035, 0.215))),
+            ("can", _mixed({0: 1.0}, (0.075, 0.075, 0.25))),
+            ("cup", _mixed({0: 1.0}, (0.08, 0.07, 0.07))),
+        ],
+        note="synthetic",
+    )
+    cut = _mixed({0: 0.8, 1: 0.2}, (0.07, 0.032, 0.213))
+    assert model.identify(cut)[0] == "box"  # taken whole, its height decides
+    # In part it can be no smaller than it looks: the colour decides.
+    partial = dataclasses.replace(cut, partial=True)
+    name, cost = model.identify(partial)
+    assert name == "can" and cost < model.costs(cut)["can"]
+    # Larger than an object still counts against it: far higher than the cup.
+    assert model.costs(partial)["cup"] > 10.0
 
 
 def test_bad_appearance_file_names_the_line(tmp_path: Path) -> None:

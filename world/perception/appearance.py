@@ -60,22 +60,30 @@ class AppearanceFeatures:
         histogram: normalised HSV histogram (sums to 1), shape
             ``(prod(HISTOGRAM_BINS),)``.
         extents_m: (longer footprint side, shorter side, height) [m], (3,).
+        partial: the object is cut off by the image's border, so each extent
+            is only a lower bound (a tall can seen from 0.7 m with its top out
+            of view is 0.21 of its 0.25 m high).
     """
 
     histogram: NDArray[np.float32]
     extents_m: NDArray[np.float64]
+    partial: bool = False
 
     def __post_init__(self) -> None:
         self.histogram.setflags(write=False)
         self.extents_m.setflags(write=False)
 
 
-def appearance_features(rgb: NDArray[np.uint8], box: OrientedBox) -> AppearanceFeatures:
+def appearance_features(
+    rgb: NDArray[np.uint8], box: OrientedBox, *, partial: bool = False
+) -> AppearanceFeatures:
     """Colour histogram of an object's pixels and its box extents.
 
     Args:
         rgb: the object's pixel colours, ``uint8 (n, 3)``, n >= 1.
         box: its standing box.
+        partial: the object is cut off by the image's border (its extents are
+            lower bounds).
 
     Returns:
         The features.
@@ -85,7 +93,9 @@ def appearance_features(rgb: NDArray[np.uint8], box: OrientedBox) -> AppearanceF
         [hsv], [0, 1, 2], None, list(HISTOGRAM_BINS), [0, 180, 0, 256, 0, 256]
     ).ravel()
     normalised = np.asarray(hist / max(float(hist.sum()), 1.0), dtype=np.float32)
-    return AppearanceFeatures(histogram=normalised, extents_m=box.extents_sorted_m)
+    return AppearanceFeatures(
+        histogram=normalised, extents_m=box.extents_sorted_m, partial=partial
+    )
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -115,6 +125,9 @@ class ObjectAppearance:
         )
         std = np.maximum(np.asarray(self.extents_std_m), MIN_EXTENT_STD_M)
         z = (features.extents_m - np.asarray(self.extents_mean_m)) / std
+        if features.partial:
+            # Seen in part, an object may be larger than it looks, not smaller.
+            z = np.maximum(z, 0.0)
         return colour / COLOUR_SCALE + math.sqrt(float(np.mean(z**2)))
 
 

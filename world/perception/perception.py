@@ -261,7 +261,7 @@ class Perception:
                     key=lambda c: float(np.hypot(*(c.centroid_world[:2] - here))),
                 )
             )
-        chosen, label, cost = self._choose(candidates, target)
+        chosen, label, cost = self._choose(candidates, target, frame.depth_m.shape)
         if chosen is None:
             return NotDetected(
                 reason=NotDetectedReason.TARGET_NOT_FOUND,
@@ -279,15 +279,25 @@ class Perception:
         return self._faults.apply(self._detection(frame, seg, chosen, label, cost))
 
     def _choose(
-        self, candidates: tuple[ObjectCandidate, ...], target: str | None
+        self,
+        candidates: tuple[ObjectCandidate, ...],
+        target: str | None,
+        image_shape: tuple[int, ...],
     ) -> tuple[ObjectCandidate | None, str | None, float]:
-        """The candidate to report, its label and its cost."""
+        """The candidate to report, its label and its cost.
+
+        A candidate cut off by the image's border is identified by extents that
+        are lower bounds (``AppearanceFeatures.partial``); once found, ``detect``
+        looks at it again centred.
+        """
         model = self._appearance
         if model is None:
             return candidates[0], None, 0.0
+        stride = self._params.pixel_stride
         labelled = []
         for c in candidates:
-            features = appearance_features(c.rgb, c.box)
+            partial = bool(image_borders_touched(c.pixels_uv, image_shape, stride))
+            features = appearance_features(c.rgb, c.box, partial=partial)
             label, cost = model.identify(features)
             labelled.append((c, label, cost, features))
         if target is None:
