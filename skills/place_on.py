@@ -8,9 +8,12 @@ of a row along the near edge: ``depth_m`` beyond the edge, at the lateral offset
 ``lateral_m`` (straight ahead first, then alternately right and left, further
 out). A spot is free when every point seen on the held object's footprint there
 (grown by ``margin_m``, a square of the footprint's longer side: the object may
-have turned in the hand) is on the plane: not beyond the surface's edge and not
-on another object (``place_target.footprint_problem``). The place point is at the
-height the object was held above its old surface, now above this one.
+have turned in the hand; the longer of the side seen at the pick-up and the one
+the appearance model knows for the object it was identified as, and longer
+ahead by what the pick-up's view missed) is on the plane: not beyond the
+surface's edge and not on another object (``place_target.footprint_problem``).
+The place point is at the height the object was held above its old surface, now
+above this one.
 
 Once the place is written the head goes up to ``rest_tilt_rad`` (-0.2 rad) and
 the skill succeeds when it is there: tilted -0.45 rad or further down, the head's
@@ -24,6 +27,7 @@ with ``unreachable`` when no spot of the row is free.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from types import MappingProxyType
 
@@ -38,6 +42,7 @@ from skills.keys import PLACE_TARGET, TARGET_POSE
 from skills.place_target import PlaceTargetParams, footprint_problem
 from skills.skill import Skill
 from skills.target import Target
+from world.errors import UnknownNameError
 from world.perception import NotDetected, OrientedBox
 from world.perception.edge import near_edge_distance_m
 
@@ -175,7 +180,11 @@ class PlaceOn(Skill[PlaceOnParams]):
             self._last = "the surface's near edge is not in view"
             return None
         picked = self.read("picked", Target)
-        side = float(max(picked.size_m[0], picked.size_m[1]))
+        seen_side = float(max(picked.size_m[0], picked.size_m[1]))
+        side = max(seen_side, self._known_side(picked))
+        # Seen in part at the pick-up, the rest of it lies beyond what was seen,
+        # away from the camera: ahead of the hand, as it is held.
+        hidden = side - seen_side
         height = picked.size_m[2]
         plane_z = seg.plane.height_at(T[:2, 3] + T[:2, 0] * edge)
         held_above = float(picked.position_world[2] - picked.table_height_m)
@@ -186,10 +195,11 @@ class PlaceOn(Skill[PlaceOnParams]):
         for lateral in self.params.lateral_m:
             left = self.params.lateral_offset_m + lateral
             centre = (T @ [forward, left, 0.0, 1.0])[:3]
-            centre[2] = plane_z + 0.5 * height
+            checked = (T @ [forward + 0.5 * hidden, left, 0.0, 1.0])[:3]
+            checked[2] = plane_z + 0.5 * height
             footprint = OrientedBox(
-                center_world=centre,
-                size_m=np.array([side, side, height]),
+                center_world=checked,
+                size_m=np.array([side + hidden, side, height]),
                 yaw_rad=pose.yaw_rad,
             )
             problem = footprint_problem(
@@ -218,6 +228,29 @@ class PlaceOn(Skill[PlaceOnParams]):
             FailureReason.UNREACHABLE,
             f"no free place on the surface at {plane_z:.3f} m: " + "; ".join(problems),
         )
+
+    def _known_side(self, picked: Target) -> float:
+        """How long the object it was identified as may be [m], or 0.
+
+        The pick-up may have seen the object edge-on or half hidden (the
+        kitchen's cookies box, 158 mm long, seen 58 x 21 mm): the appearance
+        model's longer footprint side, its mean over the learned views plus its
+        spread (cookies box 125 + 46 mm: the views saw it from several sides),
+        is what the robot knows of an object it named with a match
+        (``max_match_cost``).
+        """
+        perception = self._robot.perception
+        model = perception.appearance
+        seen = picked.detection
+        if model is None or seen is None or seen.label is None:
+            return 0.0
+        if seen.score < math.exp(-perception.params.max_match_cost):
+            return 0.0
+        try:
+            known = model.require(seen.label)
+        except UnknownNameError:
+            return 0.0
+        return float(known.extents_mean_m[0] + known.extents_std_m[0])
 
     def _head_rested(self) -> Status:
         """SUCCESS once the head is back at its rest tilt (or has had long enough)."""

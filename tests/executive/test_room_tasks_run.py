@@ -103,6 +103,22 @@ def test_a_soft_ball_stays_in_the_grip_on_the_way() -> None:
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("obj", ["pringles_can", "cookies_box"])
+def test_fetch_an_object_seen_in_part(obj: str) -> None:
+    # Seed 211 at the dining table: the pringles can's top is out of view (0.213
+    # of its 0.25 m), which read as another object until a view cut off by the
+    # border counted its extents as lower bounds; the cookies box is seen 58 x 21
+    # mm of its 60 x 158, and was set down with its hidden length against the
+    # counter's salt box until place_on took the appearance model's extents.
+    record = _run("fetch.yaml", "kitchen", obj, 211, budget_s=300.0)
+    assert record.status == "success", record.failure
+    assert record.referee.success, record.referee
+    _assert_room_record(record)
+    where = {body: (start, end) for body, start, end in record.referee.objects}
+    assert where["salt_box"] == ("counter", "counter")
+
+
+@pytest.mark.slow
 def test_tidy_up_moves_all_three_objects() -> None:
     record = _run("tidy_table.yaml", "living_room", "mug", 1, budget_s=600.0)
     assert record.status == "success", record.failure
