@@ -41,7 +41,10 @@ def _run(
     )
 
 
-def _assert_room_record(record: TrialRecord) -> None:
+def _assert_done(record: TrialRecord) -> None:
+    """The robot and the referee both call it done, the base touched nothing."""
+    assert record.status == "success", record.failure
+    assert record.referee.success, record.referee
     verdict = record.referee
     assert verdict.navigation_collisions == 0, verdict
     assert verdict.max_base_contact_N == 0.0
@@ -55,9 +58,7 @@ def _assert_room_record(record: TrialRecord) -> None:
 def test_fetch_brings_the_mug_to_the_counter(tmp_path: Path) -> None:
     rrd = tmp_path / "fetch.rrd"
     record = _run("fetch.yaml", "kitchen", "mug", 1, budget_s=300.0, rrd=rrd)
-    assert record.status == "success", record.failure
-    assert record.referee.success, record.referee
-    _assert_room_record(record)
+    _assert_done(record)
     where = {body: (start, end) for body, start, end in record.referee.objects}
     assert where["mug"] == ("dining_table", "counter")
     # The clutter stays where it stood.
@@ -83,9 +84,7 @@ def test_fetch_finds_the_named_object_among_others() -> None:
     # The kitchen's clutter is the cup and the noodle box; as the trial's object
     # the noodle box replaces its entry, so the cup stands beside it.
     record = _run("fetch.yaml", "kitchen", "noodle_box", 2, budget_s=300.0)
-    assert record.status == "success", record.failure
-    assert record.referee.success, record.referee
-    _assert_room_record(record)
+    _assert_done(record)
     where = {body: (start, end) for body, start, end in record.referee.objects}
     assert where["noodle_box"] == ("dining_table", "counter")
     assert where["cup"] == ("dining_table", "dining_table")
@@ -97,9 +96,7 @@ def test_a_soft_ball_stays_in_the_grip_on_the_way() -> None:
     # the 10 N grip over the carry (the opening closing 49.6 -> 40.4 mm) and
     # dropped as the base turned at the counter.
     record = _run("fetch.yaml", "kitchen", "stress_ball", 203, budget_s=300.0)
-    assert record.status == "success", record.failure
-    assert record.referee.success, record.referee
-    _assert_room_record(record)
+    _assert_done(record)
 
 
 @pytest.mark.slow
@@ -111,9 +108,7 @@ def test_fetch_an_object_seen_in_part(obj: str) -> None:
     # mm of its 60 x 158, and was set down with its hidden length against the
     # counter's salt box until place_on took the appearance model's extents.
     record = _run("fetch.yaml", "kitchen", obj, 211, budget_s=300.0)
-    assert record.status == "success", record.failure
-    assert record.referee.success, record.referee
-    _assert_room_record(record)
+    _assert_done(record)
     where = {body: (start, end) for body, start, end in record.referee.objects}
     assert where["salt_box"] == ("counter", "counter")
 
@@ -121,9 +116,7 @@ def test_fetch_an_object_seen_in_part(obj: str) -> None:
 @pytest.mark.slow
 def test_tidy_up_moves_all_three_objects() -> None:
     record = _run("tidy_table.yaml", "living_room", "mug", 1, budget_s=600.0)
-    assert record.status == "success", record.failure
-    assert record.referee.success, record.referee
-    _assert_room_record(record)
+    _assert_done(record)
     assert (record.referee.objects_moved, record.referee.objects_to_move) == (3, 3)
     assert {end for _, _, end in record.referee.objects} == {"side_table"}
     # The last round looked and found the table clear.
