@@ -198,7 +198,11 @@ class Detect(Skill[DetectParams]):
         result = self._perception.detect(
             frame, rng=self.context.rng, target=wanted, nearest_to_xy=nearest_to
         )
-        refused = self._elsewhere(result) if isinstance(result, Detection) else None
+        refused = (
+            self._elsewhere(result, wanted, nearest_to)
+            if isinstance(result, Detection)
+            else None
+        )
         if isinstance(result, Detection) and refused is None:
             if result.cut_off and self.params.recentre and self._cut is None:
                 self._cut = (result, frame)
@@ -312,11 +316,17 @@ class Detect(Skill[DetectParams]):
             f"cut off at the {', '.join(seen.cut_off)}: looking again, centred"
         )
 
-    def _elsewhere(self, found: Detection) -> str | None:
+    def _elsewhere(
+        self,
+        found: Detection,
+        wanted: str | None,
+        nearest_to: tuple[float, float] | None,
+    ) -> str | None:
         """Why ``found`` is not taken, or ``None``.
 
         On another surface than before (``same_surface_m``), or, looked for as
         the object nearest the old target, too far from it (``same_object_m``).
+        ``wanted`` and ``nearest_to`` are what the look asked for (``_wanted``).
         """
         if not self.has("target"):
             return None
@@ -330,7 +340,6 @@ class Detect(Skill[DetectParams]):
                 f"an object on a surface at {found.table_height_m:.2f} m, not on the "
                 f"table at {before.table_height_m:.2f} m where it was"
             )
-        wanted, nearest_to = self._wanted()
         if (
             wanted is None
             and nearest_to is not None
