@@ -47,9 +47,6 @@ DEFAULT_PHASE_STOP_GAIN: float = 1000.0
 # rounding of a product of per-step decays.
 _PHASE_END_SLACK = 1e-9
 
-# Below this normaliser the Gaussians are rescaled before they are summed.
-_UNDERFLOW = 1e-200
-
 
 class DMPStepper:
     r"""Online execution of a :class:`primitives.dmp.DMP` (stateful).
@@ -94,14 +91,14 @@ class DMPStepper:
         self._hoffmann = dmp.formulation == "hoffmann"
         self._centres = dmp.basis.centres
         self._widths = dmp.basis.widths
-        self._minus_two_widths = -2.0 * dmp.basis.widths
         self._x_point = 1.0
         self._end_phase = math.exp(-dmp.alpha_x) * (1.0 + _PHASE_END_SLACK)
         # [W^T | 1]: one product gives the weighted sums and the normaliser.
         self._weights_aug = np.ascontiguousarray(
             np.concatenate([dmp.weights.T, np.ones((dmp.n_basis, 1))], axis=1)
         )
-        self._pair = np.empty((2, dmp.n_basis))
+        self._exponent = np.empty(dmp.n_basis)
+        self._sums = np.empty((2, self._weights_aug.shape[1]))
         self._started = False
         self._tau = dmp.duration_s
         self._x = 1.0
@@ -116,8 +113,14 @@ class DMPStepper:
         self._matrix = np.zeros((2, 6))
         self._hold_sum = np.zeros(2)
         self._constant = np.zeros((2, self._n))
+        self._no_extra = np.zeros((2, self._n))
         self._out = (np.zeros(self._n), np.zeros(self._n))
         self._rate = 1.0
+        # Imported here, not at the top: numba takes a while to import, and only a
+        # process that steps motions needs it.
+        from primitives import _step_kernel
+
+        self._kernel = _step_kernel
 
     # ------------------------------------------------------------ MotionSource
     @property
@@ -207,36 +210,35 @@ class DMPStepper:
             self._set_step(dt_s)
         if self._fix_stale:
             self._predict_end()
-        rate = 1.0
+        gain = 0.0
+        lagging = self._out[0]
         if executed is not None and self._gain > 0.0:
-            lag = self._vector(executed, "executed") - self._out[0]
-            rate = 1.0 / (1.0 + self._gain * float(lag @ lag))
-        x0 = self._x
-        decay = -self._alpha_x * rate / self._tau
-        x1 = x0 * math.exp(decay * dt_s)
+            lagging = self._vector(executed, "executed")
+            gain = self._gain
         rows = self._rows
+        extra = self._no_extra
         if self._coupling is not None:
             # Held over the step: enters like the constant part K g of the input.
-            accel = self._vector(self._coupling(rows[0], rows[1], x0), "coupling")
+            accel = self._vector(self._coupling(rows[0], rows[1], self._x), "coupling")
             extra = np.multiply.outer(self._hold_sum, self._tau * self._tau * accel)
-        else:
-            extra = None
-        # rows: y, yd, a(x0), h * da/dt(x0), a(x1), h * da/dt(x1), where the
-        # input is w = K g + a and the K g part is folded into self._constant.
-        np.multiply(self._b, decay * x0 * dt_s, out=rows[3])
-        self._point(x1)
-        rows[4] = self._a
-        np.multiply(self._b, decay * x1 * dt_s, out=rows[5])
-        state = self._matrix @ rows
-        state += self._constant
-        if extra is not None:
-            state += extra
-        rows[0] = state[0]
-        rows[1] = state[1]
-        rows[2] = rows[4]
-        self._x = x1
-        self._rate = rate
-        self._read_out()
+        fix = self._fix
+        corrected = fix is not None
+        goal, shortfall, velocity_shortfall = (
+            (fix.goal, fix.shortfall, fix.velocity_shortfall)
+            if fix is not None
+            else (self._g, self._g, self._g)
+        )
+        # The whole step compiled (primitives._step_kernel): the phase, the shape
+        # at the new phase, the transition and the read-out.
+        self._x, self._rate = self._kernel.advance(
+            self._x, dt_s, self._tau, self._alpha_x, gain, lagging, rows,
+            self._matrix, self._constant, extra, self._centres, self._widths,
+            self._weights_aug, self._exponent, self._sums, self._y0, self._g,
+            self._k, self._hoffmann, self._s, self._ds, self._a, self._b,
+            self._end_phase, corrected, goal, shortfall, velocity_shortfall,
+            self._out[0], self._out[1],
+        )  # fmt: skip
+        self._x_point = self._x
         return self._out[0].copy(), self._out[1].copy()
 
     # ------------------------------------------------------------------ extras
@@ -298,13 +300,17 @@ class DMPStepper:
 
     def _read_out(self) -> None:
         """The plan as read out: the state, with the end correction."""
-        y, yd = self._rows[0], self._rows[1]
-        if self._fix is None:
-            self._out = (y.copy(), yd.copy())
-            return
-        u, u_rate = self._normalised_time()
-        out_y, out_yd, _ = self._fix.apply(u, u_rate, y, yd)
-        self._out = (np.asarray(out_y), np.asarray(out_yd))
+        fix = self._fix
+        goal, shortfall, velocity_shortfall = (
+            (fix.goal, fix.shortfall, fix.velocity_shortfall)
+            if fix is not None
+            else (self._g, self._g, self._g)
+        )
+        self._kernel.read_out(
+            self._x, self._rate, self._tau, self._alpha_x, self._end_phase,
+            self._rows, fix is not None, goal, shortfall, velocity_shortfall,
+            self._out[0], self._out[1],
+        )  # fmt: skip
 
     def _predict_end(self) -> None:
         """Step a copy, without the correction or phase stopping, to the nominal end."""
@@ -335,7 +341,9 @@ class DMPStepper:
 
     def _vector(self, value: ArrayLike, name: str) -> NDArray[np.float64]:
         array = np.asarray(value, dtype=np.float64)
-        if array.shape != (self._n,) or not np.all(np.isfinite(array)):
+        # math.isfinite per element: np.all(np.isfinite(...)) costs several
+        # microseconds on three numbers, and this runs every control period.
+        if array.shape != (self._n,) or not all(map(math.isfinite, array.tolist())):
             raise InvalidArgumentError(
                 f"{name} must be {self._n} finite numbers, got shape {array.shape}"
             )
@@ -353,40 +361,19 @@ class DMPStepper:
 
     def _point(self, x: float) -> None:
         """Evaluate the shape at phase ``x`` and the input parts built from it."""
-        offset = x - self._centres
-        pair = self._pair
-        exponent = offset * offset
-        exponent *= -self._widths
-        np.exp(exponent, out=pair[0])
-        np.multiply(offset, pair[0], out=pair[1])
-        pair[1] *= self._minus_two_widths
-        both = pair @ self._weights_aug
-        if not both[0, -1] > _UNDERFLOW:
-            # Far past the last centre every Gaussian underflows: rescale them all
-            # by the largest (the normalised sums do not change).
-            np.exp(exponent - exponent.max(), out=pair[0])
-            np.multiply(offset, pair[0], out=pair[1])
-            pair[1] *= self._minus_two_widths
-            both = pair @ self._weights_aug
-        inverse = 1.0 / both[0, -1]
-        mean = both[0, :-1] * inverse
-        dmean = (both[1, :-1] - mean * both[1, -1]) * inverse
-        self._s = x * mean
-        self._ds = mean + x * dmean
+        self._kernel.point(
+            x, self._centres, self._widths, self._weights_aug, self._exponent,
+            self._sums, self._y0, self._g, self._k, self._hoffmann, self._s,
+            self._ds, self._a, self._b,
+        )  # fmt: skip
         self._x_point = x
-        self._refresh_inputs()
 
     def _refresh_inputs(self) -> None:
         """Recompute ``a`` and ``b = da/dx`` at the cached point (goal changed)."""
-        span = self._g - self._y0
-        x = self._x_point
-        if self._hoffmann:
-            k = self._k
-            self._a = k * (self._s - span * x)
-            self._b = k * (self._ds - span)
-        else:
-            self._a = self._s * span
-            self._b = self._ds * span
+        self._kernel.refresh(
+            self._x_point, self._s, self._ds, self._y0, self._g, self._k,
+            self._hoffmann, self._a, self._b,
+        )  # fmt: skip
 
 
 def coupled_rollout(

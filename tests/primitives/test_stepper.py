@@ -187,3 +187,61 @@ def test_misuse_raises(position: DMP) -> None:
         stepper.step(0.01, executed=np.zeros(6))
     with pytest.raises(InvalidArgumentError):
         DMPStepper(position, phase_stop_gain=-1.0)
+
+
+def _numpy_step(
+    stepper: DMPStepper, dt: float, executed: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """The next step from the stepper's state through numpy: the step before #17.
+
+    The formulas of ``DMPStepper.step`` as they were written in numpy (the
+    compiled kernel replaced them), from a copy of the state; nothing changes.
+    """
+    s = stepper
+    assert s._fix is not None  # the end correction is on
+    lag = executed - s._out[0]
+    rate = 1.0 / (1.0 + s._gain * float(lag @ lag))
+    decay = -s._alpha_x * rate / s._tau
+    x0 = s._x
+    x1 = x0 * np.exp(decay * dt)
+    rows = s._rows.copy()
+    rows[3] = s._b * (decay * x0 * dt)
+    offset = x1 - s._centres
+    psi = np.exp(-(offset * offset) * s._widths)
+    dpsi = offset * psi * (-2.0 * s._widths)
+    both = np.stack([psi, dpsi]) @ s._weights_aug
+    mean = both[0, :-1] / both[0, -1]
+    dmean = (both[1, :-1] - mean * both[1, -1]) / both[0, -1]
+    shape, dshape = x1 * mean, mean + x1 * dmean
+    span = s._g - s._y0
+    if s._hoffmann:
+        a, b = s._k * (shape - span * x1), s._k * (dshape - span)
+    else:
+        a, b = shape * span, dshape * span
+    rows[4], rows[5] = a, b * (decay * x1 * dt)
+    state = s._matrix @ rows + s._constant
+    u = -np.log(x1) / s._alpha_x
+    y, yd, _ = s._fix.apply(np.asarray(u), rate / s._tau, state[0], state[1])
+    return np.asarray(y), np.asarray(yd)
+
+
+def test_the_compiled_step_computes_the_numpy_formulas(position: DMP) -> None:
+    # Step by step against numpy from the same state, with the robot lagging by a
+    # few millimetres (phase stopping) and the end correction on, up to the end
+    # blend's last stretch: the same plan to rounding (sums in another order).
+    rng = np.random.default_rng(7)
+    stepper = DMPStepper(position)
+    goal = position.goal + np.array([0.05, -0.03, 0.02])
+    stepper.begin(position.start, goal, 3.0)
+    stepper.step(0.01)  # predicts the end: the correction is on from here
+    compared = 0
+    while True:
+        executed = stepper.position + rng.normal(0.0, 0.004, 3)
+        if -np.log(stepper.phase) / position.alpha_x > 0.99:
+            break
+        want_y, want_yd = _numpy_step(stepper, 0.01, executed)
+        y, yd = stepper.step(0.01, executed)
+        np.testing.assert_allclose(y, want_y, rtol=0.0, atol=1e-12)
+        np.testing.assert_allclose(yd, want_yd, rtol=0.0, atol=1e-11)
+        compared += 1
+    assert compared > 250

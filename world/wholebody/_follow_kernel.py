@@ -67,6 +67,70 @@ def _rotation_error(R_desired: np.ndarray, R_current: np.ndarray) -> np.ndarray:
     return column
 
 
+#: A pair of columns counts as orthogonal once their cosine is below this.
+_JACOBI_TOLERANCE = 1e-15
+#: At most this many sweeps (a 6x5 matrix converges in 4-7).
+_JACOBI_SWEEPS = 40
+
+
+@njit(cache=True)
+def _jacobi_orthogonalise(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """One-sided Jacobi SVD: ``A V = W`` with ``W``'s columns orthogonal.
+
+    Plane rotations of column pairs (Hestenes' method) until every pair's cosine
+    is below :data:`_JACOBI_TOLERANCE`. The singular values are the column
+    norms of ``W``, in no particular order (``A = U S V^T`` with ``U`` the
+    normalised columns). For a matrix this small a few hundred flops, where
+    LAPACK's SVD through numba allocates its workspace and runs a bidiagonal
+    reduction: most of the step's time before (docs/speed.md).
+
+    Args:
+        A: an (m, n) matrix, m >= n.
+
+    Returns:
+        ``(W, V, squared)``: ``A V`` (m, n), the rotation ``V`` (n, n) and the
+        squared column norms of ``W`` (the squared singular values) (n,).
+    """
+    m, n = A.shape
+    W = A.copy()
+    V = np.eye(n)
+    for _ in range(_JACOBI_SWEEPS):
+        rotated = False
+        for p in range(n - 1):
+            for q in range(p + 1, n):
+                alpha = 0.0
+                beta = 0.0
+                gamma = 0.0
+                for k in range(m):
+                    alpha += W[k, p] * W[k, p]
+                    beta += W[k, q] * W[k, q]
+                    gamma += W[k, p] * W[k, q]
+                if abs(gamma) <= _JACOBI_TOLERANCE * math.sqrt(alpha * beta):
+                    continue
+                rotated = True
+                zeta = (beta - alpha) / (2.0 * gamma)
+                t = 1.0 / (abs(zeta) + math.sqrt(1.0 + zeta * zeta))
+                if zeta < 0.0:
+                    t = -t
+                c = 1.0 / math.sqrt(1.0 + t * t)
+                s = c * t
+                for k in range(m):
+                    wp, wq = W[k, p], W[k, q]
+                    W[k, p] = c * wp - s * wq
+                    W[k, q] = s * wp + c * wq
+                for k in range(n):
+                    vp, vq = V[k, p], V[k, q]
+                    V[k, p] = c * vp - s * vq
+                    V[k, q] = s * vp + c * vq
+        if not rotated:
+            break
+    squared = np.zeros(n)
+    for j in range(n):
+        for k in range(m):
+            squared[j] += W[k, j] * W[k, j]
+    return W, V, squared
+
+
 @njit(cache=True)
 def follow_arithmetic(  # noqa: PLR0917 - numba takes positional arguments
     jac: np.ndarray,
@@ -140,8 +204,8 @@ def follow_arithmetic(  # noqa: PLR0917 - numba takes positional arguments
     if omega_norm > max_rotation:
         omega = omega * (max_rotation / omega_norm)
     # sigma_min of the position rows, eq. (3), and the split, eqs. (4)-(5).
-    position_rows = np.ascontiguousarray(jac[:3])
-    sigma_min = np.linalg.svd(position_rows, full_matrices=False)[1][-1]
+    # The position rows' singular values are those of their transpose (5, 3).
+    sigma_min = math.sqrt(np.min(_jacobi_orthogonalise(jac[:3].T.copy())[2]))
     m_cap = 1.0
     if use_base:
         m_cap = min(1.0, max(0.0, (sigma_min - sigma_low) / (sigma_high - sigma_low)))
@@ -151,19 +215,25 @@ def follow_arithmetic(  # noqa: PLR0917 - numba takes positional arguments
     task = np.empty(6)
     task[:3] = velocity - v_base
     task[3:] = omega
-    # WDLS through the SVD of the weighted Jacobian (ik.WDLSSolver.solve).
-    u, s, vt = np.linalg.svd(jac * scale, full_matrices=False)
-    smallest = s[-1]
+    # WDLS through the SVD of the weighted Jacobian A (ik.WDLSSolver.solve):
+    # with A V = W = U S, u_i . b / s_i = w_i . b / s_i^2, so the damped solve
+    # V diag(s / (s^2 + lambda^2)) U^T b needs no normalised U.
+    W, V, s2 = _jacobi_orthogonalise(jac * scale)
+    smallest = math.sqrt(np.min(s2))
     lam2 = 0.0
     if smallest < epsilon:
         lam2 = lambda_max2 * (1.0 - (smallest / epsilon) ** 2)
-    weights = np.zeros(s.shape[0])
-    for i in range(s.shape[0]):
+    b = sx * task
+    coefficients = np.zeros(s2.shape[0])
+    for i in range(s2.shape[0]):
+        projection = 0.0
+        for k in range(W.shape[0]):
+            projection += W[k, i] * b[k]
         if lam2 > 0.0:
-            weights[i] = s[i] / (s[i] * s[i] + lam2)
-        elif s[i] > 1e-12:
-            weights[i] = 1.0 / s[i]
-    wdls_qd = sq_inv * (vt.T @ (weights * (u.T @ (sx * task))))
+            coefficients[i] = projection / (s2[i] + lam2)
+        elif math.sqrt(s2[i]) > 1e-12:
+            coefficients[i] = projection / s2[i]
+    wdls_qd = sq_inv * (V @ coefficients)
     # Joint speed and position limits (ik.limit_joint_velocities).
     ratio = 0.0
     for i in range(wdls_qd.shape[0]):
