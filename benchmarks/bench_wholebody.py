@@ -1,10 +1,11 @@
 """The whole-body server's control tick against mink on the same model.
 
 Lucy's tick is what a follow-motion goal's step computes
-(``world.wholebody.follow``), each piece as the executor calls it: the joint
-reading to a Pinocchio configuration, the grasp point's pose and 6x5 arm Jacobian,
-sigma_min of the position rows, the WDLS solve (the context's pre-built
-``WDLSSolver``) and the m_cap split with joint limits. Beside it, in the same
+(``world.wholebody.follow``), each piece as the executor calls it: the grasp
+point's pose and 6x5 arm Jacobian from the joint reading (the compiled chain of
+``world.robot.chain``; Pinocchio's own call is timed beside it as the reference),
+sigma_min of the position rows, the WDLS solve and the m_cap split with joint
+limits (one compiled call; its numpy reference beside it). Beside it, in the same
 process, mink (PyPI ``mink``, a QP-based differential IK on MuJoCo) solves the same
 step: a frame task on ``grasp_point`` (position cost 1, orientation cost 0.1, the
 same weighting) on the same ``hsrb.xml``, with every non-arm DOF frozen, one
@@ -35,6 +36,7 @@ from common import REPO_ROOT
 from primitives import DMPStepper
 from primitives.primitive_file import load_primitive
 from world import HSR, Sim
+from world.robot.chain import SerialChain
 from world.robot.kinematics import HSRKinematics
 from world.robot.names import ARM_JOINTS, GRASP_SITE, HSRB_MJCF
 from world.wholebody._follow_kernel import (
@@ -103,7 +105,13 @@ def _lucy(configs: list[dict[str, float]]) -> dict[str, float]:
     jacs = [kin.frame_jacobian(GRASP_SITE, q, ARM_JOINTS) for q in qs]
     held = [T[:3, :3].copy() for T in poses]
 
+    chain = SerialChain(kin, GRASP_SITE, ARM_JOINTS)
+
     def kinematics(i: int) -> None:
+        chain.pose_and_jacobian(readings[i])
+
+    def pinocchio(i: int) -> None:
+        # The same pose and Jacobian through Pinocchio (the step before #17's chain).
         q = kin.configuration_vector(readings[i])
         kin.pose_and_jacobian(GRASP_SITE, q, ARM_JOINTS)
 
@@ -124,8 +132,7 @@ def _lucy(configs: list[dict[str, float]]) -> dict[str, float]:
         )  # fmt: skip
 
     def full(i: int) -> None:
-        q = kin.configuration_vector(readings[i])
-        T, jac = kin.pose_and_jacobian(GRASP_SITE, q, ARM_JOINTS)
+        T, jac = chain.pose_and_jacobian(readings[i])
         follow_arithmetic(
             jac, T[:3, 3], targets[i], zero, frame, held[i], T[:3, :3], 0.0,
             True, readings[i][3:8], lower, upper, vmax, gains,
@@ -134,8 +141,10 @@ def _lucy(configs: list[dict[str, float]]) -> dict[str, float]:
 
     n = len(configs)
     compiled(0)  # compile (or load numba's cache) before timing
+    kinematics(0)
     return {
-        "kinematics (Pinocchio)": _best_per_call(kinematics, n),
+        "kinematics, compiled chain": _best_per_call(kinematics, n),
+        "kinematics, Pinocchio (reference)": _best_per_call(pinocchio, n),
         "arithmetic, compiled": _best_per_call(compiled, n),
         "arithmetic, numpy (reference)": _best_per_call(numpy_reference, n),
         "tick total": _best_per_call(full, n),

@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
+from world.robot.chain import SerialChain
 from world.robot.kinematics import HSRKinematics
 from world.robot.names import ARM_JOINTS, BASE_JOINTS, GRASP_SITE
 from world.wholebody.ik import DampingParams, WDLSSolver
@@ -51,6 +52,8 @@ class ExecutorContext:
         solver: WDLS on the 6-D grasp-point task over the arm joints, with the
             parameters' task and joint weights and damping (stateless).
         reach: the offline reach check on the same model.
+        grasp_chain: the grasp point's own chain on the same model, compiled (the
+            control loop's pose and Jacobian; :mod:`world.robot.chain`).
         joint_limits: position limits (lower, upper) per arm joint [m or rad].
         lower: lower position limits of the arm joints, (5,) [m or rad].
         upper: upper position limits of the arm joints, (5,) [m or rad].
@@ -62,6 +65,7 @@ class ExecutorContext:
     params: WholeBodyParams
     solver: WDLSSolver
     reach: ReachCheck
+    grasp_chain: SerialChain
     joint_limits: Mapping[str, tuple[float, float]]
     lower: FloatArray
     upper: FloatArray
@@ -106,6 +110,7 @@ class ExecutorContext:
             params=params,
             solver=solver,
             reach=ReachCheck(kinematics, limits),
+            grasp_chain=SerialChain(kinematics, GRASP_SITE, ARM_JOINTS),
             joint_limits=MappingProxyType(limits),
             lower=_read_only([limits[j][0] for j in ARM_JOINTS]),
             upper=_read_only([limits[j][1] for j in ARM_JOINTS]),
@@ -140,15 +145,13 @@ class ExecutorContext:
 
         Returns:
             The pose in the world frame (4, 4) and the Jacobian (6, 5) over the arm
-            joints.
+            joints, from the compiled chain (Pinocchio's to rounding).
         """
-        q = self.kinematics.configuration_vector(values)
-        return self.kinematics.pose_and_jacobian(GRASP_SITE, q, ARM_JOINTS)
+        return self.grasp_chain.pose_and_jacobian(values)
 
     def grasp_point_pose(self) -> FloatArray:
-        """Where the grasp point is now (4, 4), without its Jacobian."""
-        q = self.kinematics.configuration_vector(self.joint_vector())
-        return self.kinematics.placement(GRASP_SITE, q)
+        """Where the grasp point is now (4, 4), from the compiled chain."""
+        return self.grasp_chain.pose_and_jacobian(self.joint_vector())[0]
 
     def grasp_point(
         self, positions: Mapping[str, float]
@@ -162,8 +165,7 @@ class ExecutorContext:
             The pose in the world frame (4, 4) and the Jacobian (6, 5) over the arm
             joints.
         """
-        q = self.kinematics.configuration(positions)
-        return self.kinematics.pose_and_jacobian(GRASP_SITE, q, ARM_JOINTS)
+        return self.grasp_point_at(self.kinematics.joint_vector(positions))
 
 
 def _read_only(values: list[float]) -> FloatArray:

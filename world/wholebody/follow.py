@@ -5,7 +5,8 @@ r"""``FollowMotionExecutor``: the grasp point along a motion (goal (a) of the pa
 at the goal's start. Each control period :meth:`~FollowMotionExecutor.step`:
 
 1. reads the joint states and odometry through the robot interface and computes
-   the grasp point's pose and arm Jacobian with Pinocchio;
+   the grasp point's pose and arm Jacobian (the Pinocchio model's chain of the
+   grasp point, compiled: :mod:`world.robot.chain`);
 2. steps the motion in the frozen frame and forms the desired velocity
    :math:`v = \dot y_{plan} + K_p (y_{plan} - y)` (feed-forward plus feedback),
    capped in speed;
@@ -27,7 +28,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from world.robot.names import ARM_JOINTS, GRASP_SITE
+from world.robot.names import ARM_JOINTS
 from world.wholebody._vector import norm
 from world.wholebody.context import ARM_IN_VECTOR, BASE_YAW_IN_VECTOR, ExecutorContext
 from world.wholebody.executor import Finish, GoalExecutor
@@ -97,8 +98,7 @@ class FollowMotionExecutor(GoalExecutor[FollowMotionGoal]):
         goal, context = self._goal, self._context
         self._t0 = time_s
         positions = context.positions()
-        q = context.kinematics.configuration(positions)
-        T_wg = context.kinematics.frame_pose(GRASP_SITE, q)
+        T_wg = context.grasp_point(positions)[0]
         self._R_desired = (
             T_wg[:3, :3].copy()
             if goal.orientation_world is None
