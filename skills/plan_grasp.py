@@ -858,7 +858,19 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
             # fitted box is a hull (a bowl's hollow, the space around a handle), so
             # only the primitive's part of the path is checked against it.
             skip = [f"{g}/object" for g in geoms] if part == 1 else []
-            for c in self._collision.clearances(there, obstacles, skip=skip):
+            # Pairs farther than both their margin and the worst clearance so far
+            # can change neither the verdict nor the worst: the broad phase leaves
+            # them out (the same clearances otherwise).
+            above = {
+                ob.name: max(
+                    worst[0],
+                    p.table_margin_m if ob.name == "table" else p.object_margin_m,
+                )
+                for ob in obstacles
+            }
+            for c in self._collision.clearances(
+                there, obstacles, skip=skip, above=above
+            ):
                 margin = (
                     p.table_margin_m if c.obstacle == "table" else p.object_margin_m
                 )
@@ -1051,7 +1063,8 @@ class PlanGrasp(SequencedSkill[PlanGraspParams]):
         for k in range(1, n + 1):
             s = k / n
             state = {**start, **{j: start[j] + s * (end[j] - start[j]) for j in joints}}
-            for c in self._collision.clearances(state, obstacles):
+            above = dict.fromkeys((ob.name for ob in obstacles), p.swing_margin_m)
+            for c in self._collision.clearances(state, obstacles, above=above):
                 if c.distance_m < p.swing_margin_m:
                     return c, 100.0 * s
         return None

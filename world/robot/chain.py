@@ -145,6 +145,19 @@ class SerialChain:
 
         self._kernel = pose_and_jacobian
 
+    @property
+    def kernel_arguments(self) -> tuple[Any, ...]:
+        """The chain as the compiled kernels take it (after the joint values).
+
+        Returns:
+            ``(placements, axes, revolute, source, ratio, column,
+            frame_placement)``.
+        """
+        return (
+            self._placements, self._axes, self._revolute, self._source,
+            self._ratio, self._column, self._frame_placement,
+        )  # fmt: skip
+
     def pose_and_jacobian(self, values: FloatArray) -> tuple[FloatArray, FloatArray]:
         """The frame's pose and Jacobian at the independent joints' positions.
 

@@ -12,6 +12,7 @@ the caller perceived: nothing here reads the simulated world, so a planner in
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
@@ -22,7 +23,17 @@ from numpy.typing import NDArray
 
 from world.robot.kinematics import HSRKinematics
 
-__all__ = ("Clearance", "Obstacle", "RobotCollision", "box_obstacle")
+__all__ = (
+    "BROAD_PHASE_SLACK_M",
+    "Clearance",
+    "Obstacle",
+    "RobotCollision",
+    "box_obstacle",
+)
+
+#: The broad phase leaves a pair out only when its lower bound is this far past
+#: the caller's bound [m], far more than coal's distance tolerance.
+BROAD_PHASE_SLACK_M = 1e-3
 
 
 @dataclass(frozen=True, slots=True)
@@ -94,6 +105,11 @@ class RobotCollision:
         self.geom_names: tuple[str, ...] = tuple(
             o.name for o in self._geom.geometryObjects
         )
+        # Each geom's bounding sphere in its own frame (its local box's centre and
+        # half diagonal), for the lower bounds of clearances(..., above=...).
+        spheres = [_bounding_sphere(o.geometry) for o in self._geom.geometryObjects]
+        self._centres = [centre for centre, _ in spheres]
+        self._radii = [radius for _, radius in spheres]
 
     def clearances(
         self,
@@ -101,6 +117,7 @@ class RobotCollision:
         obstacles: Sequence[Obstacle],
         *,
         skip: Iterable[str] = (),
+        above: Mapping[str, float] | None = None,
     ) -> list[Clearance]:
         """Each robot geom's distance to each obstacle at ``positions``.
 
@@ -109,11 +126,23 @@ class RobotCollision:
             obstacles: the perceived obstacles.
             skip: geoms not to check, as ``(geom, obstacle)`` pairs joined by
                 ``"/"`` (``"hand_l_finger_pad/object"``) or a bare geom name.
+            above: a broad phase: by obstacle name, a distance [m] beyond which
+                a pair is of no interest. A pair whose bounding-sphere lower bound
+                is more than :data:`BROAD_PHASE_SLACK_M` past it is left out, so
+                every pair nearer than the bound is in the list with the exact
+                distance it would have without ``above`` (the same coal call).
 
         Returns:
-            One clearance per checked pair.
+            One clearance per checked pair, in geom order, then obstacle order.
         """
         skipped = set(skip)
+        bounds = [
+            math.inf
+            if above is None
+            else above.get(ob.name, math.inf) + BROAD_PHASE_SLACK_M
+            for ob in obstacles
+        ]
+        boxes = [_box_frame(ob) for ob in obstacles]
         q = self._kin.configuration(positions)
         pin.forwardKinematics(self._model, self._data, q)
         pin.updateGeometryPlacements(
@@ -128,13 +157,67 @@ class RobotCollision:
             if obj.name in skipped:
                 continue
             placement = self._gdata.oMg[k]
-            tf = coal.Transform3s(placement.rotation, placement.translation)
-            for ob, ob_tf in targets:
+            rotation, translation = placement.rotation, placement.translation
+            centre = rotation @ self._centres[k] + translation
+            tf: coal.Transform3s | None = None
+            for (ob, ob_tf), bound, box in zip(targets, bounds, boxes, strict=True):
                 if f"{obj.name}/{ob.name}" in skipped:
                     continue
+                if (
+                    bound < math.inf
+                    and _lower_bound(centre, self._radii[k], box) > bound
+                ):
+                    continue
+                if tf is None:
+                    tf = coal.Transform3s(rotation, translation)
                 result = coal.DistanceResult()
                 distance = coal.distance(
                     obj.geometry, tf, ob.shape, ob_tf, request, result
                 )
                 out.append(Clearance(obj.name, ob.name, float(distance)))
         return out
+
+
+def _bounding_sphere(
+    geometry: coal.CollisionGeometry,
+) -> tuple[NDArray[np.float64], float]:
+    """The centre (its own frame) and radius of a sphere around ``geometry``."""
+    geometry.computeLocalAABB()
+    box = geometry.aabb_local
+    low, high = np.asarray(box.min_), np.asarray(box.max_)
+    return 0.5 * (low + high), 0.5 * float(np.linalg.norm(high - low))
+
+
+@dataclass(frozen=True, slots=True)
+class _BoxFrame:
+    """An obstacle for the lower bounds: a box's frame and half extents, or a sphere."""
+
+    rotation: NDArray[np.float64]
+    centre: NDArray[np.float64]
+    half: NDArray[np.float64] | None  # None: a sphere of radius ``radius``
+    radius: float
+
+
+def _box_frame(obstacle: Obstacle) -> _BoxFrame:
+    shape = obstacle.shape
+    if isinstance(shape, coal.Box):
+        return _BoxFrame(
+            obstacle.rotation, obstacle.translation, np.asarray(shape.halfSide), 0.0
+        )
+    centre, radius = _bounding_sphere(shape)
+    return _BoxFrame(
+        obstacle.rotation,
+        obstacle.rotation @ centre + obstacle.translation,
+        None,
+        radius,
+    )
+
+
+def _lower_bound(centre: NDArray[np.float64], radius: float, box: _BoxFrame) -> float:
+    """A lower bound on the distance from a sphere to an obstacle [m]."""
+    if box.half is None:
+        gap = centre - box.centre
+        return math.sqrt(float(gap @ gap)) - radius - box.radius
+    local = box.rotation.T @ (centre - box.centre)
+    outside = np.maximum(np.abs(local) - box.half, 0.0)
+    return math.sqrt(float(outside @ outside)) - radius

@@ -9,8 +9,9 @@ steps 2-4, with the same formulas as the reference functions in
   command :math:`\omega = K_o \log(R_d R^T)^\vee`, capped;
 * :math:`\sigma_{\min}` of the arm's position Jacobian and :math:`m_{cap}`, eq. (3);
   the split, eqs. (4)-(5);
-* the WDLS solve on the 6-D task (LAPACK's SVD, through numba) and the joint speed
-  and position limits;
+* the WDLS solve on the 6-D task (a one-sided Jacobi SVD: for a 6x5 matrix a few
+  hundred flops, where LAPACK's allocates its workspace and reduces to bidiagonal
+  form) and the joint speed and position limits;
 * the base's share in the base frame.
 
 Why compiled: the problem is a 6x5 Jacobian, and in numpy each of the step's
@@ -132,6 +133,49 @@ def _jacobi_orthogonalise(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.nda
 
 
 @njit(cache=True)
+def wdls_solve(  # noqa: PLR0917 - numba takes positional arguments
+    jac: np.ndarray,
+    task: np.ndarray,
+    scale: np.ndarray,
+    sx: np.ndarray,
+    sq_inv: np.ndarray,
+    lambda_max2: float,
+    epsilon: float,
+) -> np.ndarray:
+    """``ik.WDLSSolver.solve``'s joint velocities, through the Jacobi SVD.
+
+    With ``A = J * scale = U S V^T`` the damped solve is
+    ``V diag(s / (s^2 + lambda^2)) U^T b``. For m >= n, Jacobi gives ``A V = W
+    = U S``, so ``u_i . b / s_i = w_i . b / s_i^2``; for m < n (the reach search
+    with the base) it runs on ``A^T``, whose rotation is ``U`` and whose
+    orthogonal columns are ``V S``. Either way no normalised singular vector is
+    needed, and the ``min(m, n)`` singular values are the ones the numpy SVD gives.
+    """
+    m, n = jac.shape
+    b = sx * task
+    if m >= n:
+        W, V, s2 = _jacobi_orthogonalise(jac * scale)
+    else:
+        V, W, s2 = _jacobi_orthogonalise((jac * scale).T.copy())
+    # W (m, k) pairs with b, V (n, k) gives the joints, k = min(m, n).
+    k_count = s2.shape[0]
+    smallest = math.sqrt(np.min(s2))
+    lam2 = 0.0
+    if smallest < epsilon:
+        lam2 = lambda_max2 * (1.0 - (smallest / epsilon) ** 2)
+    coefficients = np.zeros(k_count)
+    for i in range(k_count):
+        projection = 0.0
+        for k in range(m):
+            projection += W[k, i] * b[k]
+        if lam2 > 0.0:
+            coefficients[i] = projection / (s2[i] + lam2)
+        elif math.sqrt(s2[i]) > 1e-12:
+            coefficients[i] = projection / s2[i]
+    return sq_inv * (V @ coefficients)
+
+
+@njit(cache=True)
 def follow_arithmetic(  # noqa: PLR0917 - numba takes positional arguments
     jac: np.ndarray,
     executed: np.ndarray,
@@ -215,25 +259,7 @@ def follow_arithmetic(  # noqa: PLR0917 - numba takes positional arguments
     task = np.empty(6)
     task[:3] = velocity - v_base
     task[3:] = omega
-    # WDLS through the SVD of the weighted Jacobian A (ik.WDLSSolver.solve):
-    # with A V = W = U S, u_i . b / s_i = w_i . b / s_i^2, so the damped solve
-    # V diag(s / (s^2 + lambda^2)) U^T b needs no normalised U.
-    W, V, s2 = _jacobi_orthogonalise(jac * scale)
-    smallest = math.sqrt(np.min(s2))
-    lam2 = 0.0
-    if smallest < epsilon:
-        lam2 = lambda_max2 * (1.0 - (smallest / epsilon) ** 2)
-    b = sx * task
-    coefficients = np.zeros(s2.shape[0])
-    for i in range(s2.shape[0]):
-        projection = 0.0
-        for k in range(W.shape[0]):
-            projection += W[k, i] * b[k]
-        if lam2 > 0.0:
-            coefficients[i] = projection / (s2[i] + lam2)
-        elif math.sqrt(s2[i]) > 1e-12:
-            coefficients[i] = projection / s2[i]
-    wdls_qd = sq_inv * (V @ coefficients)
+    wdls_qd = wdls_solve(jac, task, scale, sx, sq_inv, lambda_max2, epsilon)
     # Joint speed and position limits (ik.limit_joint_velocities).
     ratio = 0.0
     for i in range(wdls_qd.shape[0]):

@@ -5,16 +5,23 @@ ends at once with ``unreachable`` instead of driving the robot into a limit. The
 check iterates the same weighted damped least squares as the controller on the
 robot's own kinematic model (no simulation), over the arm joints and, when the
 base may join, the base's x and y (the base never rotates during a motion).
+
+Each search is one compiled call (:mod:`world.wholebody._reach_kernel`) on the
+grasp point's compiled chain (:mod:`world.robot.chain`);
+:meth:`ReachCheck.search_reference` is the same search in numpy and Pinocchio, the
+reference the tests compare it with.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from world.robot.chain import SerialChain
 from world.robot.kinematics import HSRKinematics
 from world.robot.names import ARM_JOINTS, BASE_JOINTS, GRASP_SITE
 from world.rotations import rotation_error
@@ -76,6 +83,7 @@ class ReachCheck:
         self._iterations = iterations
         self._damping = DampingParams(lambda_max=0.05, epsilon=0.05)
         self._solvers: dict[tuple[str, ...], WDLSSolver] = {}
+        self._compiled: dict[tuple[str, ...], tuple[Any, ...]] = {}
 
     def check(
         self,
@@ -128,6 +136,23 @@ class ReachCheck:
             self._solvers[key] = solver
         return solver
 
+    def _search_arguments(self, joints: tuple[str, ...]) -> tuple[Any, ...]:
+        """The compiled search's fixed arguments for ``joints``, built once."""
+        cached = self._compiled.get(joints)
+        if cached is None:
+            kin = self._kin
+            bounds = [self._limits.get(name, (-np.inf, np.inf)) for name in joints]
+            chain = SerialChain(kin, GRASP_SITE, joints)
+            cached = (
+                np.array([kin.joint_names.index(name) for name in joints]),
+                np.array([b[0] for b in bounds], dtype=np.float64),
+                np.array([b[1] for b in bounds], dtype=np.float64),
+                chain.kernel_arguments,
+                self._solver(joints).kernel_arguments,
+            )
+            self._compiled[joints] = cached
+        return cached
+
     def _search(
         self,
         positions: Mapping[str, float],
@@ -137,6 +162,42 @@ class ReachCheck:
         use_base: bool,
         tolerance_m: float,
     ) -> ReachResult:
+        joints = (*BASE_JOINTS[:2], *ARM_JOINTS) if use_base else tuple(ARM_JOINTS)
+        moved, lower, upper, chain, solver = self._search_arguments(joints)
+        values = self._kin.joint_vector(positions)
+        # Imported here: numba takes a while to import (the tree commands do not
+        # need it).
+        from world.wholebody._reach_kernel import search
+
+        error = search(
+            values, moved, lower, upper, np.asarray(goal_world, dtype=np.float64),
+            np.eye(3) if orientation_world is None
+            else np.ascontiguousarray(orientation_world, dtype=np.float64),
+            orientation_world is not None, self._iterations, 0.5 * tolerance_m,
+            _STEP, *chain, *solver,
+        )  # fmt: skip
+        return ReachResult(
+            reachable=error < tolerance_m,
+            error_m=error,
+            positions={
+                n: float(values[k]) for n, k in zip(joints, moved.tolist(), strict=True)
+            },
+        )
+
+    def search_reference(
+        self,
+        positions: Mapping[str, float],
+        goal_world: FloatArray,
+        *,
+        orientation_world: FloatArray | None,
+        use_base: bool,
+        tolerance_m: float,
+    ) -> ReachResult:
+        """One search from ``positions`` in numpy and Pinocchio (the tests' reference).
+
+        The search of :meth:`check` before it was compiled, without the extra
+        seeds; the arguments are :meth:`check`'s.
+        """
         kin = self._kin
         joints: Sequence[str] = (
             (*BASE_JOINTS[:2], *ARM_JOINTS) if use_base else tuple(ARM_JOINTS)
