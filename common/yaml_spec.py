@@ -22,6 +22,7 @@ from typing import Any, TypeVar
 
 from pydantic import ConfigDict, TypeAdapter, ValidationError
 from ruamel.yaml import YAML
+from ruamel.yaml.comments import CommentedMap, CommentedSeq
 from ruamel.yaml.error import MarkedYAMLError, YAMLError
 from ruamel.yaml.events import (
     AliasEvent,
@@ -74,8 +75,8 @@ _CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f]")
 #: Every trial loads its task tree again, and a room task's tree with its
 #: recovery subtrees is 36 files: 0.52 s of ruamel parsing each time, against
 #: 3.4 ms for copying a parsed document (docs/speed.md). Keyed by the text, a
-#: changed file is parsed again; each caller gets its own deep copy (line
-#: numbers included), so no caller sees another's changes.
+#: changed file is parsed again; each caller gets its own copy (line numbers
+#: included, :func:`_copy_document`), so no caller sees another's changes.
 _PARSED: OrderedDict[str, Any] = OrderedDict()
 _PARSED_MAX = 256
 
@@ -112,12 +113,40 @@ def load_yaml(path: str | Path, *, what: str = "file") -> Any:
     parsed = _PARSED.get(text)
     if parsed is not None:
         _PARSED.move_to_end(text)
-        return copy.deepcopy(parsed)
+        return _copy_document(parsed)
     data = _parse(text, path, what)
     _PARSED[text] = data
     if len(_PARSED) > _PARSED_MAX:
         _PARSED.popitem(last=False)
-    return copy.deepcopy(data)
+    return _copy_document(data)
+
+
+def _copy_document(node: Any) -> Any:
+    """A copy of a parsed document: new maps and lists, with their line numbers.
+
+    What :func:`copy.deepcopy` would give a reader (the values, the keys' and
+    items' lines and columns), without copying ruamel's comment and formatting
+    attributes node by node: ``deepcopy`` of the 18 kB appearance model took
+    longer than parsing it (docs/speed.md). Scalars are immutable and shared; a
+    container of another type (none that :func:`load_yaml` accepts) is deep-copied.
+    """
+    kind = type(node)
+    copied: CommentedMap | CommentedSeq
+    if kind is CommentedMap:
+        copied = CommentedMap()
+        for key, value in node.items():
+            copied[key] = _copy_document(value)
+    elif kind is CommentedSeq:
+        copied = CommentedSeq([_copy_document(value) for value in node])
+    elif isinstance(node, (dict, list, set)):
+        return copy.deepcopy(node)
+    else:
+        return node
+    lc = node.lc
+    copied._yaml_set_line_col(lc.line, lc.col)
+    if lc.data:
+        copied.lc.data = {key: list(where) for key, where in lc.data.items()}
+    return copied
 
 
 def _parse(text: str, path: Path, what: str) -> Any:

@@ -110,3 +110,47 @@ def test_a_file_read_again_is_an_equal_document_of_its_own(tmp_path: Path) -> No
     for _ in range(2):
         with pytest.raises(ConfigError, match="not valid YAML"):
             load_yaml(path)
+
+
+@pytest.mark.parametrize(
+    "name",
+    [
+        "configs/perception/appearance.yaml",
+        "configs/tasks/pick_and_place_adaptive.yaml",
+        "configs/scenes/kitchen.yaml",
+        "configs/primitives/grasp_dining.yaml",
+    ],
+)
+def test_the_copy_a_reader_gets_is_what_a_deep_copy_would_be(name: str) -> None:
+    # The cache's copy is built node by node (deepcopy was slower than parsing):
+    # the same values, types, lines and columns as copy.deepcopy of the parse.
+    import copy
+
+    from common import REPO_ROOT
+    from common.yaml_spec import _PARSED
+
+    path = REPO_ROOT / name
+    got = load_yaml(path)
+    want = copy.deepcopy(_PARSED[path.read_text(encoding="utf-8")])
+    nodes = 0
+
+    def same(a: object, b: object, loc: tuple[object, ...]) -> None:
+        nonlocal nodes
+        nodes += 1
+        assert type(a) is type(b), loc
+        if hasattr(b, "lc"):
+            where = (a.lc.line, a.lc.col, a.lc.data)  # type: ignore[attr-defined]
+            assert where == (b.lc.line, b.lc.col, b.lc.data), loc
+        if isinstance(b, dict):
+            assert list(a) == list(b), loc  # type: ignore[call-overload]
+            for key in b:
+                same(a[key], b[key], (*loc, key))  # type: ignore[index]
+        elif isinstance(b, list):
+            assert len(a) == len(b), loc  # type: ignore[arg-type]
+            for i, (x, y) in enumerate(zip(a, b, strict=True)):  # type: ignore[call-overload]
+                same(x, y, (*loc, i))
+        else:
+            assert a == b, loc
+
+    same(got, want, ())
+    assert nodes > 20

@@ -261,3 +261,26 @@ def test_joint_positions_read_what_the_state_and_odometry_read(
     with pytest.raises(KeyError):
         hsr.joint_positions(("no_such_joint",))
     hsr.hold()
+
+
+def test_the_compiled_following_error_limit_is_the_python_loop(
+    robot: tuple[Sim, HSR, Referee],
+) -> None:
+    # Set points pushed far off, near and inside their bands: the compiled clamp
+    # writes the same bits as the plain loop, and clamps some of them.
+    sim, hsr, _ = robot
+    sim.reset(0)
+    limit = hsr._drivers.limit
+    rng = np.random.default_rng(11)
+    data = sim.data
+    clamped = 0
+    for _ in range(50):
+        data.act[:] += rng.normal(0.0, 0.05, data.act.shape)
+        before = data.act.copy()
+        limit.tick()
+        compiled = data.act.copy()
+        data.act[:] = before
+        limit.tick_reference()
+        assert np.array_equal(compiled, data.act)
+        clamped += int(np.sum(compiled != before))
+    assert clamped > 0

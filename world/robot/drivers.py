@@ -318,11 +318,29 @@ class FollowingErrorLimit:
             )
             for j in names
         ]
+        self._act_at = np.array([a for a, _, _ in self._servos], dtype=np.int64)
+        self._qpos_at = np.array([p for _, p, _ in self._servos], dtype=np.int64)
+        self._limits = np.array([lim for _, _, lim in self._servos])
+        # Imported here: numba takes a while to import, and only a process that
+        # runs the simulated robot needs it.
+        from world.robot._driver_kernel import clamp_set_points
+
+        self._clamp = clamp_set_points
 
     def tick(self) -> None:
-        """Clamp every set point to its following-error band."""
+        """Clamp every set point to its following-error band.
+
+        One compiled call (``world.robot._driver_kernel``): the same comparisons and
+        sums as :meth:`tick_reference`, bit for bit, without a Python loop over the
+        ten servos every period.
+        """
+        data = self._sim.data
+        self._clamp(data.act, data.qpos, self._act_at, self._qpos_at, self._limits)
+
+    def tick_reference(self) -> None:
+        """:meth:`tick` in plain Python (what the tests compare it with)."""
         act, qpos = self._sim.data.act, self._sim.data.qpos
-        for a, p, limit in self._servos:  # plain floats: ~10x faster than numpy here
+        for a, p, limit in self._servos:
             q = qpos[p]
             error = act[a] - q
             if error > limit:

@@ -170,11 +170,16 @@ class SafetyMonitor:
         now = self._sensor_rotation(arm) @ np.array([fx, fy, fz])
         return float(np.linalg.norm(now - self._wrist0_base))
 
-    def check(self) -> str | None:
-        """The reason to stop now, with the sensed value and its limit, or ``None``."""
+    def check(self, wrist_change_N: float | None = None) -> str | None:
+        """The reason to stop now, with the sensed value and its limit, or ``None``.
+
+        Args:
+            wrist_change_N: :meth:`wrist_change_N` when the caller has just read it
+                this period (the contact guard does), else ``None`` to read it.
+        """
         lim = self._limits
         hsr = self._hsr
-        wrist = self.wrist_change_N()
+        wrist = self.wrist_change_N() if wrist_change_N is None else wrist_change_N
         if wrist > lim.wrist_force_N:
             limit = lim.wrist_force_N
             return f"wrist force changed by {wrist:.1f} N (limit {limit:.1f} N)"
@@ -190,6 +195,10 @@ class SafetyMonitor:
         if bumper > lim.bumper_force_N:
             return f"base bumper {bumper:.1f} N (limit {lim.bumper_force_N:.1f} N)"
         return None
+
+
+#: The joints a pose of the history holds, in one reading.
+_ARM_AND_BASE = (*ARM_JOINTS, *BASE_JOINTS)
 
 
 @dataclass(frozen=True, slots=True)
@@ -216,12 +225,10 @@ class PoseHistory:
 
     def record(self) -> None:
         """Remember the pose now."""
-        self._poses.append(
-            _Pose(
-                arm=self._hsr.joint_positions(ARM_JOINTS),
-                base=self._hsr.joint_positions(BASE_JOINTS),  # odometry
-            )
-        )
+        # One gather for both (a new array each period; the pose keeps views of it).
+        values = self._hsr.joint_positions(_ARM_AND_BASE)
+        arm = len(ARM_JOINTS)
+        self._poses.append(_Pose(arm=values[:arm], base=values[arm:]))  # odometry
 
     def oldest(self) -> _Pose | None:
         """The earliest pose kept, or ``None``."""

@@ -258,6 +258,7 @@ class WholeBodyServer:
         assert self._monitor is not None  # set with the executor
         goal = self._goal
         guard = goal.stop_at_contact_N if isinstance(goal, FollowMotionGoal) else None
+        touch: float | None = None
         if guard is not None and (touch := self._monitor.wrist_change_N()) > guard:
             self._finish(
                 Finish(
@@ -267,7 +268,7 @@ class WholeBodyServer:
                 )
             )
             return
-        reason = self._monitor.check()
+        reason = self._monitor.check(touch)  # the guard's reading, if it took one
         if reason is not None:
             self._finish(
                 Finish(
