@@ -15,7 +15,9 @@ around the dining pregrasp with the same target 5 cm ahead.
 Also timed: one full ``WholeBodyServer.update`` inside a running simulation (what a
 control tick costs the campaign: the safety stop, the pose history, the travel,
 the executor's step with its feedback and commands), following a straight line
-and following the grasp primitive the trials use (a DMP stepped each period).
+and following the grasp primitive the trials use (a DMP stepped each period): the
+median over one goal's updates, the lowest of three goals (the machine's speed
+drifts within seconds, docs/speed.md).
 
 Issue #17's targets: the tick at most 50 us, a server update at most 80 us, and
 at least 10x faster than mink's solve in the same run.
@@ -194,6 +196,11 @@ def _mink(configs: list[dict[str, float]]) -> float:
 
 
 def _server_update(primitive: bool) -> float:
+    """The median update of one follow goal, the lowest of three goals [us]."""
+    return min(_one_goal(primitive) for _ in range(3))
+
+
+def _one_goal(primitive: bool) -> float:
     sim = Sim.load("dining_table", "noodle_box")
     hsr = HSR(sim)
     server = WholeBodyServer(sim, hsr)
@@ -238,7 +245,7 @@ def main() -> None:
         target = "  <= 50" if name == "tick total" else ""
         print(f"{name:<34} {value:>8.1f}{target}")
     print(f"{'mink solve_ik (daqp)':<34} {mink_us:>8.1f}")
-    running = "(median, running sim)"
+    running = "(median of a goal, best of 3)"
     print(f"{'WholeBodyServer.update, line':<34} {line_us:>8.1f}  <= 80 {running}")
     print(f"{'WholeBodyServer.update, primitive':<34} {dmp_us:>8.1f}  {running}")
     print(f"ratio mink / lucy tick total: {mink_us / lucy['tick total']:.1f}x")
