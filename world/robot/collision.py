@@ -108,8 +108,8 @@ class RobotCollision:
         # Each geom's bounding sphere in its own frame (its local box's centre and
         # half diagonal), for the lower bounds of clearances(..., above=...).
         spheres = [_bounding_sphere(o.geometry) for o in self._geom.geometryObjects]
-        self._centres = [centre for centre, _ in spheres]
-        self._radii = [radius for _, radius in spheres]
+        self._centres = np.array([centre for centre, _ in spheres])
+        self._radii = np.array([radius for _, radius in spheres])
 
     def clearances(
         self,
@@ -136,13 +136,6 @@ class RobotCollision:
             One clearance per checked pair, in geom order, then obstacle order.
         """
         skipped = set(skip)
-        bounds = [
-            math.inf
-            if above is None
-            else above.get(ob.name, math.inf) + BROAD_PHASE_SLACK_M
-            for ob in obstacles
-        ]
-        boxes = [_box_frame(ob) for ob in obstacles]
         q = self._kin.configuration(positions)
         pin.forwardKinematics(self._model, self._data, q)
         pin.updateGeometryPlacements(
@@ -153,20 +146,23 @@ class RobotCollision:
         targets = [
             (ob, coal.Transform3s(ob.rotation, ob.translation)) for ob in obstacles
         ]
+        placements = [(p.rotation, p.translation) for p in self._gdata.oMg]
+        # The broad phase, all pairs at once: lower bounds (geoms x obstacles).
+        nearer: NDArray[np.bool_] | None = None
+        if above is not None:
+            bounds = np.array(
+                [above.get(ob.name, math.inf) + BROAD_PHASE_SLACK_M for ob in obstacles]
+            )
+            nearer = self._lower_bounds(placements, obstacles) <= bounds
         for k, obj in enumerate(self._geom.geometryObjects):
             if obj.name in skipped:
                 continue
-            placement = self._gdata.oMg[k]
-            rotation, translation = placement.rotation, placement.translation
-            centre = rotation @ self._centres[k] + translation
+            rotation, translation = placements[k]
             tf: coal.Transform3s | None = None
-            for (ob, ob_tf), bound, box in zip(targets, bounds, boxes, strict=True):
-                if f"{obj.name}/{ob.name}" in skipped:
+            for j, (ob, ob_tf) in enumerate(targets):
+                if nearer is not None and not nearer[k, j]:
                     continue
-                if (
-                    bound < math.inf
-                    and _lower_bound(centre, self._radii[k], box) > bound
-                ):
+                if f"{obj.name}/{ob.name}" in skipped:
                     continue
                 if tf is None:
                     tf = coal.Transform3s(rotation, translation)
@@ -176,6 +172,32 @@ class RobotCollision:
                 )
                 out.append(Clearance(obj.name, ob.name, float(distance)))
         return out
+
+    def _lower_bounds(
+        self,
+        placements: Sequence[tuple[NDArray[np.float64], NDArray[np.float64]]],
+        obstacles: Sequence[Obstacle],
+    ) -> NDArray[np.float64]:
+        """Lower bounds on each geom's distance to each obstacle, (geoms, obstacles).
+
+        Each geom's bounding sphere against the obstacle's box (or its bounding
+        sphere, for another shape): the sphere's centre's distance to the box,
+        less the radius.
+        """
+        rotations = np.array([r for r, _ in placements])
+        translations = np.array([t for _, t in placements])
+        centres = np.einsum("kij,kj->ki", rotations, self._centres) + translations
+        bounds = np.empty((len(placements), len(obstacles)))
+        for j, ob in enumerate(obstacles):
+            box = _box_frame(ob)
+            if box.half is None:
+                gap = np.linalg.norm(centres - box.centre, axis=1)
+                bounds[:, j] = gap - self._radii - box.radius
+                continue
+            local = (centres - box.centre) @ box.rotation  # R^T (c - t), row-wise
+            outside = np.maximum(np.abs(local) - box.half, 0.0)
+            bounds[:, j] = np.sqrt(np.sum(outside * outside, axis=1)) - self._radii
+        return bounds
 
 
 def _bounding_sphere(
@@ -211,13 +233,3 @@ def _box_frame(obstacle: Obstacle) -> _BoxFrame:
         None,
         radius,
     )
-
-
-def _lower_bound(centre: NDArray[np.float64], radius: float, box: _BoxFrame) -> float:
-    """A lower bound on the distance from a sphere to an obstacle [m]."""
-    if box.half is None:
-        gap = centre - box.centre
-        return math.sqrt(float(gap @ gap)) - radius - box.radius
-    local = box.rotation.T @ (centre - box.centre)
-    outside = np.maximum(np.abs(local) - box.half, 0.0)
-    return math.sqrt(float(outside @ outside)) - radius
