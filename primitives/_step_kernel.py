@@ -29,7 +29,7 @@ from numba import njit
 
 from primitives.end_blend import END_SHARE
 
-__all__ = ("advance", "point", "read_out", "refresh")
+__all__ = ("advance", "advance_to", "point", "read_out", "refresh")
 
 #: Below this normaliser the Gaussians are rescaled before they are summed.
 UNDERFLOW = 1e-200
@@ -240,3 +240,50 @@ def advance(  # noqa: PLR0917
         velocity_shortfall, out_y, out_yd,
     )  # fmt: skip
     return x1, rate
+
+
+@njit(cache=True)
+def advance_to(  # noqa: PLR0917
+    x: float,
+    dt: float,
+    remaining: float,
+    tau: float,
+    alpha_x: float,
+    rows: np.ndarray,
+    matrix: np.ndarray,
+    constant: np.ndarray,
+    extra: np.ndarray,
+    centres: np.ndarray,
+    widths: np.ndarray,
+    weights_aug: np.ndarray,
+    exponent: np.ndarray,
+    sums: np.ndarray,
+    start: np.ndarray,
+    goal: np.ndarray,
+    stiffness: float,
+    hoffmann: bool,
+    s: np.ndarray,
+    ds: np.ndarray,
+    a: np.ndarray,
+    b: np.ndarray,
+    end_phase: float,
+    out_y: np.ndarray,
+    out_yd: np.ndarray,
+) -> tuple[float, float]:
+    """:func:`advance` by ``dt`` while at least ``dt`` of ``remaining`` is left.
+
+    No phase stopping and no end correction (the prediction of the end); the
+    same calls the stepper's Python loop makes, one per step.
+
+    Returns:
+        ``(x, remaining)`` after the full steps.
+    """
+    while remaining > 1e-12 and remaining >= dt:
+        x, _ = advance(
+            x, dt, tau, alpha_x, 0.0, out_y, rows, matrix, constant, extra,
+            centres, widths, weights_aug, exponent, sums, start, goal, stiffness,
+            hoffmann, s, ds, a, b, end_phase, False, goal, goal, goal, out_y,
+            out_yd,
+        )  # fmt: skip
+        remaining -= dt
+    return x, remaining

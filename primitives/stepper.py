@@ -328,12 +328,33 @@ class DMPStepper:
         # The remaining phase time, stepped at dt, the last step landing on the end.
         remaining = self._tau * math.log(self._x / math.exp(-self._alpha_x))
         remaining /= self._alpha_x
-        while remaining > 1e-12:
-            h = min(dt, remaining)
-            copy.step(h)
-            remaining -= h
+        copy._step_to_end(dt, remaining, compiled=self._coupling is None)
         self._fix = EndCorrection(self._g, copy._rows[0], copy._rows[1], self._tau)
         self._read_out()
+
+    def _step_to_end(self, dt: float, remaining: float, *, compiled: bool) -> None:
+        """Step ``remaining`` seconds at ``dt``, the last step landing on the end.
+
+        ``compiled``: the full steps in one compiled loop (without coupling: the
+        coupling is a Python callable), the same kernel calls as :meth:`step`
+        makes, so the same numbers; then the Python loop for the rest.
+        """
+        if compiled and remaining > 1e-12 and remaining >= dt:
+            if self._disc is None or self._disc.dt_s != dt:
+                self._set_step(dt)
+            self._x, remaining = self._kernel.advance_to(
+                self._x, dt, remaining, self._tau, self._alpha_x, self._rows,
+                self._matrix, self._constant, self._no_extra, self._centres,
+                self._widths, self._weights_aug, self._exponent, self._sums,
+                self._y0, self._g, self._k, self._hoffmann, self._s, self._ds,
+                self._a, self._b, self._end_phase, self._out[0], self._out[1],
+            )  # fmt: skip
+            self._rate = 1.0
+            self._x_point = self._x
+        while remaining > 1e-12:
+            h = min(dt, remaining)
+            self.step(h)
+            remaining -= h
 
     def _require_started(self) -> None:
         if not self._started:

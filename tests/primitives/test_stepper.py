@@ -245,3 +245,19 @@ def test_the_compiled_step_computes_the_numpy_formulas(position: DMP) -> None:
         np.testing.assert_allclose(yd, want_yd, rtol=0.0, atol=1e-11)
         compared += 1
     assert compared > 250
+
+
+def test_the_end_is_predicted_by_the_same_steps_compiled(position: DMP) -> None:
+    # The prediction's full steps run in one compiled loop: the same kernel calls
+    # as the stepper's own Python loop, so bit for bit the same end state.
+    ends = []
+    for compiled in (True, False):
+        stepper = DMPStepper(position, phase_stop_gain=0.0, end_at_goal=False)
+        stepper.begin(position.start, position.goal + np.array([0.02, 0.0, -0.01]), 2.5)
+        for _ in range(37):
+            stepper.step(0.01)
+        stepper._step_to_end(0.01, 2.5 - 0.37 + 0.004, compiled=compiled)
+        ends.append((stepper._rows.copy(), stepper.phase, stepper.position))
+    (rows_a, x_a, y_a), (rows_b, x_b, y_b) = ends
+    assert np.array_equal(rows_a, rows_b) and x_a == x_b and np.array_equal(y_a, y_b)
+    assert x_a < 0.02  # it stepped to about the end (alpha_x = ln 100)
