@@ -103,9 +103,11 @@ class FakeHSR:
         return self.pose
 
     def joint_positions(self, names: typing.Sequence[str]) -> np.ndarray:
-        if tuple(names) == BASE_JOINTS:  # odometry
-            return np.array([self.pose.x_m, self.pose.y_m, self.pose.yaw_rad])
-        return self.arm.copy()
+        # Any of the arm and base joints, in the order asked (as HSR gives them).
+        known = dict(zip(ARM_JOINTS, self.arm.tolist(), strict=True))
+        odometry = (self.pose.x_m, self.pose.y_m, self.pose.yaw_rad)
+        known.update(zip(BASE_JOINTS, odometry, strict=True))
+        return np.array([known[name] for name in names])
 
     def wrist_force_N(self) -> np.ndarray:
         return self.wrist_N.copy()
