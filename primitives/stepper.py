@@ -221,13 +221,7 @@ class DMPStepper:
             # Held over the step: enters like the constant part K g of the input.
             accel = self._vector(self._coupling(rows[0], rows[1], self._x), "coupling")
             extra = np.multiply.outer(self._hold_sum, self._tau * self._tau * accel)
-        fix = self._fix
-        corrected = fix is not None
-        goal, shortfall, velocity_shortfall = (
-            (fix.goal, fix.shortfall, fix.velocity_shortfall)
-            if fix is not None
-            else (self._g, self._g, self._g)
-        )
+        corrected, goal, shortfall, velocity_shortfall = self._correction()
         # The whole step compiled (primitives._step_kernel): the phase, the shape
         # at the new phase, the transition and the read-out.
         self._x, self._rate = self._kernel.advance(
@@ -300,17 +294,24 @@ class DMPStepper:
 
     def _read_out(self) -> None:
         """The plan as read out: the state, with the end correction."""
-        fix = self._fix
-        goal, shortfall, velocity_shortfall = (
-            (fix.goal, fix.shortfall, fix.velocity_shortfall)
-            if fix is not None
-            else (self._g, self._g, self._g)
-        )
+        corrected, goal, shortfall, velocity_shortfall = self._correction()
         self._kernel.read_out(
             self._x, self._rate, self._tau, self._alpha_x, self._end_phase,
-            self._rows, fix is not None, goal, shortfall, velocity_shortfall,
+            self._rows, corrected, goal, shortfall, velocity_shortfall,
             self._out[0], self._out[1],
         )  # fmt: skip
+
+    def _correction(
+        self,
+    ) -> tuple[bool, NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        """The end correction as the kernels take it: on, goal, shortfalls.
+
+        Without one, the arrays are placeholders the kernels do not read.
+        """
+        fix = self._fix
+        if fix is None:
+            return False, self._g, self._g, self._g
+        return True, fix.goal, fix.shortfall, fix.velocity_shortfall
 
     def _predict_end(self) -> None:
         """Step a copy, without the correction or phase stopping, to the nominal end."""
