@@ -117,6 +117,16 @@ class Referee:
         others = [names.robot_floor, *names.robot_obstacles, *names.robot_furniture]
         self._robot_env = [ix.sensor_slice(n).start + 1 for n in others]
         self._base = ix.sensor_slice(names.base_environment).start + 1
+        self._env_at = np.array(self._robot_env, dtype=np.intp)
+        # The robot-table, robot-environment and base force maxima [N].
+        self._maxima = np.zeros(3)
+        self._sensordata = sim.data.sensordata  # one MjData for the Sim's life
+        # Imported here: numba takes a while to import, and only a process that
+        # runs the simulation needs it.
+        from world import _referee_kernel
+
+        self._observe = _referee_kernel.observe
+        self._contact_forces = _referee_kernel.contact_forces
         scene = sim.scene
         self._surfaces = scene.scene.surfaces()
         self._object_bodies = (
@@ -145,9 +155,7 @@ class Referee:
 
     def reset(self) -> None:
         """Forget the force maxima (called after every Sim reset)."""
-        self._max_table = 0.0
-        self._max_env = 0.0
-        self._max_base = 0.0
+        self._maxima[:] = 0.0
         self._base_contacts = 0
         self._base_touching = False
         self._first_base_contact_s: float | None = None
@@ -159,30 +167,21 @@ class Referee:
 
     def update(self, time_s: float) -> None:
         """Record the contact forces of this step."""
-        table, env = self._forces()
-        self._max_table = max(self._max_table, table)
-        self._max_env = max(self._max_env, env)
-        s, i = self._sim.data.sensordata, self._base
-        base = math.sqrt(s[i] * s[i] + s[i + 1] * s[i + 1] + s[i + 2] * s[i + 2])
-        touching = s[i - 1] > 0
+        touching = self._observe(
+            self._sensordata, self._robot_table, self._env_at, self._base, self._maxima
+        )
         if touching and not self._base_touching:
             self._base_contacts += 1
             if self._first_base_contact_s is None:
                 self._first_base_contact_s = time_s
         self._base_touching = bool(touching)
-        self._max_base = max(self._max_base, base)
 
     def _forces(self) -> tuple[float, float]:
         """Robot-table and largest robot-environment net contact force now [N]."""
-        s = self._sim.data.sensordata
-        i = self._robot_table
-        table = math.sqrt(s[i] * s[i] + s[i + 1] * s[i + 1] + s[i + 2] * s[i + 2])
-        env = table
-        for i in self._robot_env:
-            env = max(
-                env, math.sqrt(s[i] * s[i] + s[i + 1] * s[i + 1] + s[i + 2] * s[i + 2])
-            )
-        return table, env
+        table, env = self._contact_forces(
+            self._sensordata, self._robot_table, self._env_at
+        )
+        return float(table), float(env)
 
     def robot_environment_force_N(self) -> float:
         """The largest robot contact force against table, floor or obstacles now [N].
@@ -196,12 +195,12 @@ class Referee:
     @property
     def max_robot_table_force_N(self) -> float:
         """Largest net robot-table contact force seen since the reset [N]."""
-        return self._max_table
+        return float(self._maxima[0])
 
     @property
     def max_robot_environment_force_N(self) -> float:
         """Largest robot contact force against table, floor or obstacles [N]."""
-        return self._max_env
+        return float(self._maxima[1])
 
     @property
     def base_contacts(self) -> int:
@@ -215,7 +214,7 @@ class Referee:
     @property
     def max_base_contact_force_N(self) -> float:
         """Largest net contact force on the base's own geoms since the reset [N]."""
-        return self._max_base
+        return float(self._maxima[2])
 
     @property
     def first_base_contact_s(self) -> float | None:
@@ -308,8 +307,8 @@ class Referee:
             object_held=self.object_held(),
             object_height_m=self.object_height_m(),
             object_position_m=self.object_position_m(),
-            max_robot_table_force_N=self._max_table,
-            max_robot_environment_force_N=self._max_env,
+            max_robot_table_force_N=float(self._maxima[0]),
+            max_robot_environment_force_N=float(self._maxima[1]),
         )
 
     def object_mask(self, width: int = 640, height: int = 480) -> NDArray[np.bool_]:

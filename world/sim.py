@@ -115,6 +115,8 @@ class Sim:
         self._dt = float(self._model.opt.timestep)
         self._step_index = 0
         self._controllers: list[_Scheduled] = []
+        # What step() iterates: (steps per call, controller), rebuilt on a change.
+        self._schedule: tuple[tuple[int, Controller], ...] = ()
         self._reset_hooks: list[Callable[[], None]] = []
         self._render = RenderPool(self._model)
         self._object_joint = f"{scene.object_body}_joint"
@@ -228,12 +230,14 @@ class Sim:
         if any(s.controller is controller for s in self._controllers):
             return
         self._controllers.append(_Scheduled(controller, every))
+        self._schedule = tuple((c.every, c.controller) for c in self._controllers)
 
     def remove_controller(self, controller: Controller) -> None:
         """Stop calling ``controller`` (no error if it was not registered)."""
         self._controllers = [
             s for s in self._controllers if s.controller is not controller
         ]
+        self._schedule = tuple((c.every, c.controller) for c in self._controllers)
 
     def add_reset_hook(self, hook: Callable[[], None]) -> None:
         """Call ``hook()`` at the end of every :meth:`reset` (after settling)."""
@@ -247,14 +251,17 @@ class Sim:
         index is a multiple of ``k`` (index 0 is the first step after a reset).
         """
         end = self._step_index + n
+        model, data, dt = self._model, self._data, self._dt
         while self._step_index < end:
             i = self._step_index
             nxt = end
-            for s in tuple(self._controllers):
-                if i % s.every == 0:
-                    s.controller.update(i * self._dt)
-                nxt = min(nxt, (i // s.every + 1) * s.every)
-            mujoco.mj_step(self._model, self._data, nxt - i)
+            # The schedule as it is at the top of the step: a controller added or
+            # removed by another's update takes effect from the next one.
+            for every, controller in self._schedule:
+                if i % every == 0:
+                    controller.update(i * dt)
+                nxt = min(nxt, (i // every + 1) * every)
+            mujoco.mj_step(model, data, nxt - i)
             self._step_index = nxt
 
     def advance(self, duration_s: float) -> None:

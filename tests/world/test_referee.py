@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -64,3 +66,40 @@ def test_object_mask_is_empty_when_looking_away(
     hsr.command_head(1.5, 0.0)
     sim.advance(2.0)
     assert referee.object_mask().sum() == 0
+
+
+def _python_observe(
+    s: np.ndarray, table_at: int, env_at: list[int], base_at: int, maxima: list[float]
+) -> bool:
+    """The referee's update as it was before it was compiled, word for word."""
+
+    def norm(i: int) -> float:
+        return math.sqrt(s[i] * s[i] + s[i + 1] * s[i + 1] + s[i + 2] * s[i + 2])
+
+    table = norm(table_at)
+    env = table
+    for i in env_at:
+        env = max(env, norm(i))
+    maxima[0] = max(maxima[0], table)
+    maxima[1] = max(maxima[1], env)
+    maxima[2] = max(maxima[2], norm(base_at))
+    return bool(s[base_at - 1] > 0)
+
+
+def test_the_compiled_contact_maxima_are_the_python_ones() -> None:
+    # Random readings in every sensor slot, some periods with large forces on one
+    # sensor only: the same maxima, bit for bit, and the same base contact flag.
+    from world._referee_kernel import contact_forces, observe
+
+    rng = np.random.default_rng(5)
+    table_at, env_at, base_at = 1, [5, 9, 13], 17
+    maxima, reference = np.zeros(3), [0.0, 0.0, 0.0]
+    for _ in range(500):
+        s = rng.normal(0.0, 3.0, 20) * (rng.random(20) < 0.7)
+        s[int(rng.integers(20))] *= 50.0
+        touching = observe(s, table_at, np.array(env_at), base_at, maxima)
+        assert touching == _python_observe(s, table_at, env_at, base_at, reference)
+        assert maxima.tolist() == reference
+        table, env = contact_forces(s, table_at, np.array(env_at))
+        assert (table, env) <= (reference[0], reference[1])
+    assert min(reference) > 0.0

@@ -53,22 +53,38 @@ class BaseDriver:
     """Holonomic base: base-frame velocity in, odometry-frame servo rates out."""
 
     def __init__(self, sim: Sim, robot: RobotSpec) -> None:
+        # Imported here: numba takes a while to import, and only a process that
+        # runs the simulated robot needs it.
+        from world.robot import _driver_kernel as kernel
+
         self._sim = sim
+        data = sim.data  # the same MjData, and so the same arrays, for the Sim's life
+        self._ctrl_array, self._qpos_array = data.ctrl, data.qpos
         limits = robot.base
-        self._max_speed = (
-            limits.max_linear_speed_mps,
-            limits.max_linear_speed_mps,
-            limits.max_angular_speed_radps,
+        self._max_speed = np.array(
+            [
+                limits.max_linear_speed_mps,
+                limits.max_linear_speed_mps,
+                limits.max_angular_speed_radps,
+            ]
         )
         period = robot.driver_period_s
-        self._max_step = (
-            limits.max_linear_acceleration_mps2 * period,
-            limits.max_linear_acceleration_mps2 * period,
-            limits.max_angular_acceleration_radps2 * period,
+        self._max_step = np.array(
+            [
+                limits.max_linear_acceleration_mps2 * period,
+                limits.max_linear_acceleration_mps2 * period,
+                limits.max_angular_acceleration_radps2 * period,
+            ]
         )
         ix = sim.index
-        self._ctrl = tuple(ix.actuator_id(j) for j in BASE_JOINTS)
+        self._ctrl = np.array([ix.actuator_id(j) for j in BASE_JOINTS], dtype=np.intp)
         self._yaw_adr = ix.qpos_adr(BASE_JOINTS[2])
+        # Rows: the clipped command, the velocity applied this period, the one
+        # applied the period before (``_driver_kernel.BASE_TARGET``, ...).
+        self._state = np.zeros((3, 3))
+        self._command_kernel = kernel.base_command
+        self._ramp_kernel = kernel.base_ramp
+        self._write_kernel = kernel.base_write
         self.reset()
 
     def stop_now(self) -> None:
@@ -77,104 +93,124 @@ class BaseDriver:
 
     def reset(self) -> None:
         """Stop: zero command and zero applied velocity."""
-        self._target = [0.0, 0.0, 0.0]
-        self._applied = [0.0, 0.0, 0.0]
-        self._before = [0.0, 0.0, 0.0]
+        self._state[:] = 0.0
         self._tick_step = -1
-        self._write()
+        self._write_kernel(
+            self._state, self._ctrl_array, self._ctrl, self._qpos_array, self._yaw_adr
+        )
 
     @property
     def target(self) -> NDArray[np.float64]:
         """Commanded (vx [m/s], vy [m/s], wz [rad/s]) in the base frame, clipped."""
-        return np.array(self._target)
+        target: NDArray[np.float64] = self._state[0].copy()
+        return target
 
     @property
     def applied(self) -> NDArray[np.float64]:
         """Velocity applied this period after the acceleration ramp (base frame)."""
-        return np.array(self._applied)
+        applied: NDArray[np.float64] = self._state[1].copy()
+        return applied
 
     def command(self, vx_mps: float, vy_mps: float, wz_radps: float) -> None:
         """Set the base-frame velocity command (clipped to the speed limits)."""
-        self._target = [
-            _clip(float(v), -limit, limit)
-            for v, limit in zip(
-                (vx_mps, vy_mps, wz_radps), self._max_speed, strict=True
-            )
-        ]
+        self._command_kernel(
+            self._state, self._max_speed, float(vx_mps), float(vy_mps), float(wz_radps)
+        )
         if self._sim.step_index == self._tick_step:
-            self._ramp()  # same instant as the tick: redo this period's ramp
+            self._ramp(new_period=False)  # same instant as the tick: redo the ramp
 
     def tick(self) -> None:
         """Start a new period: ramp from the last period's velocity."""
-        self._before = self._applied
         self._tick_step = self._sim.step_index
-        self._ramp()
+        self._ramp(new_period=True)
 
-    def _ramp(self) -> None:
-        self._applied = [
-            b + _clip(t - b, -step, step)
-            for t, b, step in zip(
-                self._target, self._before, self._max_step, strict=True
-            )
-        ]
-        self._write()
-
-    def _write(self) -> None:
-        yaw = float(self._sim.data.qpos[self._yaw_adr])
-        c, s = math.cos(yaw), math.sin(yaw)
-        vx, vy, wz = self._applied
-        ctrl = self._sim.data.ctrl
-        ctrl[self._ctrl[0]] = c * vx - s * vy
-        ctrl[self._ctrl[1]] = s * vx + c * vy
-        ctrl[self._ctrl[2]] = wz
+    def _ramp(self, *, new_period: bool) -> None:
+        self._ramp_kernel(
+            self._state,
+            self._max_step,
+            self._ctrl_array,
+            self._ctrl,
+            self._qpos_array,
+            self._yaw_adr,
+            new_period,
+        )
 
 
 class JointDriver:
-    """Arm and head joints: velocity commands, or position commands followed."""
+    """Arm and head joints: velocity commands, or position commands followed.
+
+    The state is kept in arrays over :data:`COMMANDABLE_JOINTS` (the arm's joints
+    first), which the compiled per-period arithmetic (``_driver_kernel``) works on.
+    """
 
     def __init__(self, sim: Sim, robot: RobotSpec) -> None:
+        from world.robot import _driver_kernel as kernel
+
         self._sim = sim
+        data = sim.data
+        self._ctrl_array, self._act_array = data.ctrl, data.act
         self._period = robot.driver_period_s
         ix = sim.index
-        self._ctrl = {j: ix.actuator_id(j) for j in COMMANDABLE_JOINTS}
-        self._act = {
-            j: int(sim.model.actuator_actadr[self._ctrl[j]]) for j in COMMANDABLE_JOINTS
+        names = COMMANDABLE_JOINTS
+        self._index = {j: k for k, j in enumerate(names)}
+        ctrl = [ix.actuator_id(j) for j in names]
+        self._ctrl = np.array(ctrl, dtype=np.intp)
+        self._act = np.array(
+            [int(sim.model.actuator_actadr[c]) for c in ctrl], dtype=np.intp
+        )
+        self._vmax = np.array([robot.servos[j].max_velocity for j in names])
+        self._amax = np.array([robot.servos[j].max_acceleration for j in names])
+        self._range = {j: ix.joint_range(j) for j in names}
+        # Python floats and ints for the commands by name (no numpy scalars).
+        self._by_name = {
+            j: (k, ctrl[k], float(self._vmax[k])) for k, j in enumerate(names)
         }
-        self._vmax = {j: robot.servos[j].max_velocity for j in COMMANDABLE_JOINTS}
-        self._amax = {j: robot.servos[j].max_acceleration for j in COMMANDABLE_JOINTS}
-        self._range = {j: ix.joint_range(j) for j in COMMANDABLE_JOINTS}
-        self._servo = {
-            j: (self._ctrl[j], self._act[j], self._vmax[j], self._amax[j])
-            for j in COMMANDABLE_JOINTS
-        }
+        self._position_mode = np.zeros(len(names), dtype=np.bool_)
+        self._target = np.zeros(len(names))
+        self._rate_before = np.zeros(len(names))
+        self._velocities_kernel = kernel.joint_velocities
+        self._follow_kernel = kernel.joints_follow
         self.reset()
 
     def reset(self) -> None:
         """Hold every joint where it is."""
-        self._velocity: dict[str, float] = dict.fromkeys(COMMANDABLE_JOINTS, 0.0)
-        self._position: dict[str, float] = {}
-        self._rate_before: dict[str, float] = dict.fromkeys(COMMANDABLE_JOINTS, 0.0)
+        self._position_mode[:] = False
+        self._rate_before[:] = 0.0
         self._tick_step = -1
-        for j in COMMANDABLE_JOINTS:
-            self._sim.data.ctrl[self._ctrl[j]] = 0.0
+        self._ctrl_array[self._ctrl] = 0.0
 
     def _check(self, names: Mapping[str, float]) -> None:
         for name in names:
-            if name not in self._ctrl:
+            if name not in self._index:
                 raise UnknownNameError("commandable joint", name, COMMANDABLE_JOINTS)
 
     def command_velocities(self, velocities: Mapping[str, float]) -> None:
         """Velocity commands [m/s or rad/s], clipped to each joint's limit."""
-        if not velocities.keys() <= self._ctrl.keys():
+        if not velocities.keys() <= self._index.keys():
             self._check(velocities)  # raises, naming the valid joints
-        ctrl, position = self._sim.data.ctrl, self._position
+        ctrl, mode, by_name = self._ctrl_array, self._position_mode, self._by_name
         for name, v in velocities.items():
-            vmax = self._vmax[name]
-            value = _clip(float(v), -vmax, vmax)
-            self._velocity[name] = value
-            if position:
-                position.pop(name, None)
-            ctrl[self._ctrl[name]] = value
+            k, c, vmax = by_name[name]
+            mode[k] = False
+            ctrl[c] = _clip(float(v), -vmax, vmax)
+
+    def command_arm_velocities(self, velocities: NDArray[np.float64]) -> None:
+        """Velocity commands for every arm joint, in the order of ``ARM_JOINTS``.
+
+        What :meth:`command_velocities` does with them by name, in one compiled
+        call (the control loop's command every period).
+
+        Args:
+            velocities: ``(len(ARM_JOINTS),)`` [m/s or rad/s].
+        """
+        if velocities.shape != (len(ARM_JOINTS),):
+            raise ValueError(
+                f"arm velocities have shape {velocities.shape}, not "
+                f"({len(ARM_JOINTS)},): one per joint of {', '.join(ARM_JOINTS)}"
+            )
+        self._velocities_kernel(
+            velocities, 0, self._position_mode, self._vmax, self._ctrl_array, self._ctrl
+        )
 
     def command_positions(self, positions: Mapping[str, float]) -> None:
         """Position targets [m or rad], within each joint's speed and acceleration.
@@ -182,48 +218,55 @@ class JointDriver:
         Each joint follows a trapezoidal profile, re-planned every period.
         """
         self._check(positions)
-        ctrl = self._sim.data.ctrl
+        ctrl, mode = self._ctrl_array, self._position_mode
         for name, q in positions.items():
+            k, c, _ = self._by_name[name]
             low, high = self._range[name]
-            if name not in self._position:  # entering position mode: ramp from here
-                self._rate_before[name] = float(ctrl[self._ctrl[name]])
-            self._position[name] = _clip(float(q), low, high)
+            if not mode[k]:  # entering position mode: ramp from here
+                self._rate_before[k] = float(ctrl[c])
+                mode[k] = True
+            self._target[k] = _clip(float(q), low, high)
         if self._sim.step_index == self._tick_step:
-            self._follow()
+            self._follow(new_period=False)
 
     def position_targets(self) -> dict[str, float]:
         """Joints in position mode and their targets."""
-        return dict(self._position)
+        return {
+            j: float(self._target[k])
+            for j, k in self._index.items()
+            if self._position_mode[k]
+        }
 
     def tick(self) -> None:
         """Update the rates of joints in position mode."""
         self._tick_step = self._sim.step_index
-        if not self._position:
-            return
-        ctrl = self._sim.data.ctrl
-        for name in self._position:
-            self._rate_before[name] = float(ctrl[self._ctrl[name]])
-        self._follow()
+        self._follow(new_period=True)
 
-    def _follow(self) -> None:
-        act, ctrl, period = self._sim.data.act, self._sim.data.ctrl, self._period
-        for name, target in self._position.items():
-            c, a, vmax, amax = self._servo[name]
-            error = target - act[a]
-            # Fastest rate that can still stop at the target, and lands on it.
-            distance = abs(error)
-            stop = min(vmax, math.sqrt(2.0 * amax * distance), distance / period)
-            before = self._rate_before[name]
-            dv = amax * period
-            rate = stop if error >= 0.0 else -stop
-            ctrl[c] = _clip(rate, before - dv, before + dv)
+    def _follow(self, *, new_period: bool) -> None:
+        self._follow_kernel(
+            self._position_mode,
+            self._target,
+            self._rate_before,
+            self._ctrl_array,
+            self._ctrl,
+            self._act_array,
+            self._act,
+            self._vmax,
+            self._amax,
+            self._period,
+            new_period,
+        )
 
 
 class GripperDriver:
     """``hand_motor_joint``: follow a width, or hold a grip force (effort mode)."""
 
     def __init__(self, sim: Sim, robot: RobotSpec) -> None:
+        from world.robot import _driver_kernel as kernel
+
         self._sim = sim
+        data = sim.data
+        self._ctrl_array, self._qpos_array = data.ctrl, data.qpos
         self._spec = robot.gripper
         self._robot = robot
         self._period = robot.driver_period_s
@@ -231,36 +274,54 @@ class GripperDriver:
         self._ctrl = ix.actuator_id(GRIPPER_JOINT)
         self._qadr = ix.qpos_adr(GRIPPER_JOINT)
         self._low, self._high = ix.joint_range(GRIPPER_JOINT)
+        spec = robot.gripper
+        self._params = np.array(
+            [
+                spec.proximal_length_m,
+                spec.max_torque_Nm,
+                spec.kp_Nm_per_rad,
+                self._low,
+                self._high,
+                spec.max_velocity_radps * self._period,
+            ]
+        )
+        # The angle to follow, the set point of the period before, the grip force
+        # held or NaN (``_driver_kernel.GRIPPER_GOAL``, ...).
+        self._state = np.zeros(3)
+        self._apply_kernel = kernel.gripper_apply
+        self._torque_kernel = kernel.grip_torque
         self.reset()
 
     def reset(self) -> None:
         """Hold the current opening."""
-        self._goal = float(self._sim.data.ctrl[self._ctrl])
-        self._before = self._goal
-        self._effort_N: float | None = None
+        goal = float(self._ctrl_array[self._ctrl])
+        self._state[:] = (goal, goal, math.nan)
         self._tick_step = -1
 
     @property
     def effort_N(self) -> float | None:
         """The grip force held per finger [N], or ``None`` in position mode."""
-        return self._effort_N
+        effort = float(self._state[2])
+        return None if math.isnan(effort) else effort
 
     def command_width(self, width_m: float) -> None:
         """Open or close to ``width_m`` between the fingertips [m]."""
         angle = self._robot.gripper.angle_for_width(width_m)
-        self._goal = _clip(angle, self._low, self._high)
-        if self._effort_N is not None:  # leaving effort mode: ramp from the fingers
-            self._before = float(self._sim.data.qpos[self._qadr])
-            self._sim.data.ctrl[self._ctrl] = self._before
-        self._effort_N = None
+        state = self._state
+        state[0] = _clip(angle, self._low, self._high)
+        if not math.isnan(state[2]):  # leaving effort mode: ramp from the fingers
+            before = float(self._qpos_array[self._qadr])
+            state[1] = before
+            self._ctrl_array[self._ctrl] = before
+        state[2] = math.nan
         if self._sim.step_index == self._tick_step:
-            self._apply()
+            self._apply(new_period=False)
 
     def command_effort(self, effort_N: float) -> None:
         """Close and hold a grip force of ``effort_N`` per finger [N] (>= 0)."""
-        self._effort_N = max(0.0, float(effort_N))
+        self._state[2] = max(0.0, float(effort_N))
         if self._sim.step_index == self._tick_step:
-            self._apply()
+            self._apply(new_period=False)
 
     def grip_torque_Nm(self, effort_N: float) -> float:
         """Motor torque for a per-finger force [N m], within the torque limit.
@@ -268,25 +329,29 @@ class GripperDriver:
         The pads translate on arcs of radius ``L`` (parallelogram fingers), so by
         virtual work ``tau = 2 L cos(q) F``.
         """
-        q = float(self._sim.data.qpos[self._qadr])
-        tau = 2.0 * self._spec.proximal_length_m * math.cos(q) * effort_N
-        return min(tau, self._spec.max_torque_Nm)
+        q = float(self._qpos_array[self._qadr])
+        spec = self._spec
+        return float(
+            self._torque_kernel(
+                q, float(effort_N), spec.proximal_length_m, spec.max_torque_Nm
+            )
+        )
 
     def tick(self) -> None:
         """Advance the position ramp or refresh the effort set point."""
         self._tick_step = self._sim.step_index
-        self._before = float(self._sim.data.ctrl[self._ctrl])
-        self._apply()
+        self._apply(new_period=True)
 
-    def _apply(self) -> None:
-        ctrl = self._sim.data.ctrl
-        if self._effort_N is not None:
-            q = float(self._sim.data.qpos[self._qadr])
-            offset = self.grip_torque_Nm(self._effort_N) / self._spec.kp_Nm_per_rad
-            ctrl[self._ctrl] = _clip(q - offset, self._low, self._high)
-            return
-        step = self._spec.max_velocity_radps * self._period
-        ctrl[self._ctrl] = self._before + _clip(self._goal - self._before, -step, step)
+    def _apply(self, *, new_period: bool) -> None:
+        self._apply_kernel(
+            self._state,
+            self._ctrl_array,
+            self._ctrl,
+            self._qpos_array,
+            self._qadr,
+            self._params,
+            new_period,
+        )
 
 
 class FollowingErrorLimit:
@@ -366,11 +431,41 @@ class HSRDrivers:
         limit: FollowingErrorLimit,
         period_s: float,
     ) -> None:
+        from world.robot._driver_kernel import tick
+
         self.base = base
         self.joints = joints
         self.gripper = gripper
         self.limit = limit
         self._period_s = period_s
+        self._sim = base._sim
+        self._tick = tick
+        # Every array the period's arithmetic works on, fixed for the Sim's life:
+        # one compiled call ticks all four drivers.
+        self._tick_arguments = (
+            base._ctrl_array,
+            joints._act_array,
+            base._qpos_array,
+            limit._act_at,
+            limit._qpos_at,
+            limit._limits,
+            base._state,
+            base._max_step,
+            base._ctrl,
+            base._yaw_adr,
+            joints._position_mode,
+            joints._target,
+            joints._rate_before,
+            joints._ctrl,
+            joints._act,
+            joints._vmax,
+            joints._amax,
+            joints._period,
+            gripper._state,
+            gripper._ctrl,
+            gripper._qadr,
+            gripper._params,
+        )
 
     @property
     def period_s(self) -> float:
@@ -378,12 +473,17 @@ class HSRDrivers:
         return self._period_s
 
     def update(self, time_s: float) -> None:
-        """Tick every driver (``time_s`` is unused: the drivers read the sim)."""
+        """Tick every driver (``time_s`` is unused: the drivers read the sim).
+
+        The following-error limit, then the base, the joints and the gripper, as
+        their own :meth:`tick` methods would, in one compiled call.
+        """
         del time_s
-        self.limit.tick()
-        self.base.tick()
-        self.joints.tick()
-        self.gripper.tick()
+        step = self._sim.step_index
+        self.base._tick_step = step
+        self.joints._tick_step = step
+        self.gripper._tick_step = step
+        self._tick(*self._tick_arguments)
 
     def hold(self) -> None:
         """Stop now: base velocity zero at once, every servo holds where it is."""

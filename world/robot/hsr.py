@@ -402,6 +402,16 @@ class HSR:
         """
         self._drivers.joints.command_velocities(velocities)
 
+    def command_arm_velocities(self, velocities: NDArray[np.float64]) -> None:
+        """Velocity commands for all the arm's joints, in the order of ``ARM_JOINTS``.
+
+        :meth:`command_joint_velocities` for the arm, from an array.
+
+        Args:
+            velocities: ``(len(ARM_JOINTS),)`` [m/s or rad/s].
+        """
+        self._drivers.joints.command_arm_velocities(velocities)
+
     def command_joint_positions(self, positions: Mapping[str, float]) -> None:
         """Position targets for arm or head joints [m or rad], by name.
 

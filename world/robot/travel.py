@@ -45,10 +45,18 @@ class BaseTravel:
         Args:
             pose: the base pose now, in the odometry frame.
         """
-        x, y = pose.x_m, pose.y_m
+        self.update_xy(pose.x_m, pose.y_m)
+
+    def update_xy(self, x_m: float, y_m: float) -> None:
+        """:meth:`update` from the odometry's x and y alone [m].
+
+        Args:
+            x_m: the base's x now, in the odometry frame [m].
+            y_m: its y [m].
+        """
         if self._last_xy is not None:
             # Plain floats: numpy's overhead is several microseconds per call on a
             # 2-vector, and this runs every control period.
-            dx, dy = x - self._last_xy[0], y - self._last_xy[1]
+            dx, dy = x_m - self._last_xy[0], y_m - self._last_xy[1]
             self._distance_m += math.sqrt(dx * dx + dy * dy)
-        self._last_xy = (x, y)
+        self._last_xy = (x_m, y_m)

@@ -167,9 +167,7 @@ class FollowMotionExecutor(GoalExecutor[FollowMotionGoal]):
             self._gains,
             *context.solver.kernel_arguments,
         )
-        self._hsr.command_joint_velocities(
-            dict(zip(ARM_JOINTS, qd.tolist(), strict=True))
-        )
+        self._hsr.command_arm_velocities(qd)
         # The base never rotates; its share is a velocity in x-y.
         self._hsr.command_base_velocity(float(v_base[0]), float(v_base[1]), 0.0)
         self._feedback(

@@ -30,7 +30,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
-from world.robot.names import BASE_JOINTS, GRASP_SITE
+from world.robot.names import ARM_JOINTS, BASE_JOINTS, GRASP_SITE
 from world.robot.readings import BasePose
 from world.wholebody.context import ExecutorContext
 from world.wholebody.executor import Finish
@@ -136,6 +136,12 @@ class KinematicRobot:
         for name, v in velocities.items():
             vmax = self.velocity_limit(name)
             self._qd[self._index[name]] = min(vmax, max(-vmax, float(v)))
+
+    def command_arm_velocities(self, velocities: NDArray[np.float64]) -> None:
+        """:meth:`command_joint_velocities` for the arm's joints, in their order."""
+        self.command_joint_velocities(
+            dict(zip(ARM_JOINTS, velocities.tolist(), strict=True))
+        )
 
     def command_joint_positions(self, positions: Mapping[str, float]) -> None:
         """Position set points: reached in one period at most the speed limit."""

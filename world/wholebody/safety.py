@@ -38,7 +38,6 @@ forces (:mod:`world.referee`).
 from __future__ import annotations
 
 import math
-from collections import deque
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Annotated
 
@@ -210,6 +209,10 @@ class _Pose:
 class PoseHistory:
     """The arm's and the base's poses of the last moments, one per control period.
 
+    The readings are kept as they were gathered (one array per period, in a ring
+    of fixed length); :meth:`oldest` makes a pose of the earliest only when asked
+    (after a safety stop).
+
     Args:
         hsr: the robot.
         length: how many periods to keep.
@@ -217,22 +220,44 @@ class PoseHistory:
 
     def __init__(self, hsr: HSR, length: int) -> None:
         self._hsr = hsr
-        self._poses: deque[_Pose] = deque(maxlen=max(1, length))
+        self._length = max(1, length)
+        self._rows: list[NDArray[np.float64]] = []
+        self._next = 0  # where the next reading goes once the ring is full
 
     def clear(self) -> None:
         """Forget (a new goal starts)."""
-        self._poses.clear()
+        self._rows = []
+        self._next = 0
+
+    def read(self) -> NDArray[np.float64]:
+        """The arm's and the base's joints now, in one gather (a new array).
+
+        Returns:
+            ``ARM_JOINTS`` then ``BASE_JOINTS`` (odometry) [m or rad], what
+            :meth:`append` takes.
+        """
+        return self._hsr.joint_positions(_ARM_AND_BASE)
+
+    def append(self, values: NDArray[np.float64]) -> None:
+        """Remember a :meth:`read` (kept, not copied: the caller does not write it)."""
+        rows = self._rows
+        if len(rows) < self._length:
+            rows.append(values)
+            return
+        rows[self._next] = values
+        self._next = (self._next + 1) % self._length
 
     def record(self) -> None:
         """Remember the pose now."""
-        # One gather for both (a new array each period; the pose keeps views of it).
-        values = self._hsr.joint_positions(_ARM_AND_BASE)
-        arm = len(ARM_JOINTS)
-        self._poses.append(_Pose(arm=values[:arm], base=values[arm:]))  # odometry
+        self.append(self.read())
 
     def oldest(self) -> _Pose | None:
         """The earliest pose kept, or ``None``."""
-        return self._poses[0] if self._poses else None
+        if not self._rows:
+            return None
+        values = self._rows[self._next]
+        arm = len(ARM_JOINTS)
+        return _Pose(arm=values[:arm].copy(), base=values[arm:].copy())  # odometry
 
 
 class EaseOff:

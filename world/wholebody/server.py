@@ -28,6 +28,7 @@ from numpy.typing import NDArray
 
 from world.errors import WorldError
 from world.robot.kinematics import HSRKinematics
+from world.robot.names import ARM_JOINTS
 from world.robot.travel import BaseTravel
 from world.wholebody.base_path import BasePathExecutor
 from world.wholebody.base_pose import BasePoseExecutor
@@ -61,6 +62,10 @@ if TYPE_CHECKING:
 __all__ = ("EXECUTORS", "ExecutorFactory", "WholeBodyServer")
 
 FloatArray = NDArray[np.float64]
+
+#: Where the odometry's x sits in a :meth:`PoseHistory.read` (the arm's joints
+#: first, then x, y, yaw).
+_BASE_X = len(ARM_JOINTS)
 
 #: Builds the executor of one goal from the shared context, the goal and the
 #: goal's feedback history (an executor class is one).
@@ -254,7 +259,10 @@ class WholeBodyServer:
             self._easing = None
         if self._state is not GoalState.ACTIVE or self._executor is None:
             return
-        self._travel.update(self._hsr.base_pose())
+        # One gather for the travel counter and the pose history (nothing steps
+        # between their reads).
+        pose = self._history.read()
+        self._travel.update_xy(float(pose[_BASE_X]), float(pose[_BASE_X + 1]))
         assert self._monitor is not None  # set with the executor
         goal = self._goal
         guard = goal.stop_at_contact_N if isinstance(goal, FollowMotionGoal) else None
@@ -278,7 +286,7 @@ class WholeBodyServer:
                 )
             )
             return
-        self._history.record()
+        self._history.append(pose)
         finish = self._executor.step(time_s)
         if finish is not None:
             self._finish(finish)
