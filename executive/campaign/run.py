@@ -320,7 +320,10 @@ def _run_cells(
         }
         while not finished <= recorded:
             take(1.0)
-    while take(0.2):  # what the broken workers sent before they died
+    # What the broken workers sent before they died: a put returns once the
+    # manager holds the result, and every worker has exited, so all of it is
+    # queued already (no waiting for more).
+    while take(0.0):
         pass
     suspects = [t for cell in broken for t in cell if t.trial_id not in recorded]
     crashes: dict[str, int] = {}

@@ -15,73 +15,148 @@ MuJoCo's forces), ``sampler`` (sampling the Sim between ticks) and ``columns``
 
 # world first: it picks MuJoCo's headless GL backend (MUJOCO_GL) before the modules
 # here that use mujoco load it.
+import importlib
+from typing import TYPE_CHECKING, Any
+
 import world  # noqa: F401
-from executive.recording.blueprint import (
-    CAMERA_DEPTH,
-    CAMERA_OVERVIEW,
-    CAMERA_RGB,
-    EVENTS,
-    EVENTS_FAILURES,
-    EVENTS_RECOVERY,
-    EVENTS_TREE,
-    OBJECT_TRUE,
-    PLOT_VIEWS,
-    PLOTS,
-    SIM_TIMELINE,
-    TREE_LANES,
-    TREE_STATUS,
-    TREE_STRUCTURE,
-    WORLD,
-    WORLD_BODIES,
-    WORLD_CONTACTS,
-    Framing,
-    default_blueprint,
-)
-from executive.recording.columns import ColumnBuffer, ColumnsFactory
-from executive.recording.contacts import (
-    CONTACT_KINDS,
-    ContactKind,
-    Contacts,
-    ContactSorter,
-)
-from executive.recording.framing import workspace_framing
-from executive.recording.model_shapes import (
-    GeomShape,
-    model_shapes,
-    shape_archetype,
-)
-from executive.recording.motion_trace import MotionPaths, MotionTrace, TraceSample
-from executive.recording.reader import (
-    RecordingReader,
-    TimedText,
-    ViewInfo,
-    verify_recording,
-)
-from executive.recording.run_recording import (
-    RunRecording,
-    TextLevel,
-    entity_path,
-)
-from executive.recording.sampler import SimSampler
-from executive.recording.scene_recorder import (
-    CONTACT_ARROW_M_PER_N,
-    SceneRecorder,
-    body_entity,
-)
-from executive.recording.sensing_recorder import SENSING_SERIES, SensingRecorder
-from executive.recording.tree_recorder import (
-    STATUS_COLORS,
-    TreeRecorder,
-    lane_entities,
-    status_entity,
-)
-from executive.recording.trial_recording import (
-    TrialRecording,
-    open_trial_recording,
-)
-from executive.recording.world_recorder import (
-    WorldRecorder,
-)
+
+if TYPE_CHECKING:
+    from executive.recording.blueprint import (
+        CAMERA_DEPTH,
+        CAMERA_OVERVIEW,
+        CAMERA_RGB,
+        EVENTS,
+        EVENTS_FAILURES,
+        EVENTS_RECOVERY,
+        EVENTS_TREE,
+        OBJECT_TRUE,
+        PLOT_VIEWS,
+        PLOTS,
+        SIM_TIMELINE,
+        TREE_LANES,
+        TREE_STATUS,
+        TREE_STRUCTURE,
+        WORLD,
+        WORLD_BODIES,
+        WORLD_CONTACTS,
+        Framing,
+        default_blueprint,
+    )
+    from executive.recording.columns import ColumnBuffer, ColumnsFactory
+    from executive.recording.contacts import (
+        CONTACT_KINDS,
+        ContactKind,
+        Contacts,
+        ContactSorter,
+    )
+    from executive.recording.framing import workspace_framing
+    from executive.recording.model_shapes import (
+        GeomShape,
+        model_shapes,
+        shape_archetype,
+    )
+    from executive.recording.motion_trace import MotionPaths, MotionTrace, TraceSample
+    from executive.recording.reader import (
+        RecordingReader,
+        TimedText,
+        ViewInfo,
+        verify_recording,
+    )
+    from executive.recording.run_recording import (
+        RunRecording,
+        TextLevel,
+        entity_path,
+    )
+    from executive.recording.sampler import SimSampler
+    from executive.recording.scene_recorder import (
+        CONTACT_ARROW_M_PER_N,
+        SceneRecorder,
+        body_entity,
+    )
+    from executive.recording.sensing_recorder import SENSING_SERIES, SensingRecorder
+    from executive.recording.tree_recorder import (
+        STATUS_COLORS,
+        TreeRecorder,
+        lane_entities,
+        status_entity,
+    )
+    from executive.recording.trial_recording import (
+        TrialRecording,
+        open_trial_recording,
+    )
+    from executive.recording.world_recorder import (
+        WorldRecorder,
+    )
+
+#: Where each name below comes from. A name is imported on first use (PEP 562):
+#: importing this package, or a module of it that needs no Rerun (``motion_trace``,
+#: which every trial's record uses), does not load Rerun (half a second), which
+#: only a run that writes a recording needs.
+_SOURCE: dict[str, str] = {
+    "CAMERA_DEPTH": "blueprint",
+    "CAMERA_OVERVIEW": "blueprint",
+    "CAMERA_RGB": "blueprint",
+    "EVENTS": "blueprint",
+    "EVENTS_FAILURES": "blueprint",
+    "EVENTS_RECOVERY": "blueprint",
+    "EVENTS_TREE": "blueprint",
+    "OBJECT_TRUE": "blueprint",
+    "PLOT_VIEWS": "blueprint",
+    "PLOTS": "blueprint",
+    "SIM_TIMELINE": "blueprint",
+    "TREE_LANES": "blueprint",
+    "TREE_STATUS": "blueprint",
+    "TREE_STRUCTURE": "blueprint",
+    "WORLD": "blueprint",
+    "WORLD_BODIES": "blueprint",
+    "WORLD_CONTACTS": "blueprint",
+    "Framing": "blueprint",
+    "default_blueprint": "blueprint",
+    "ColumnBuffer": "columns",
+    "ColumnsFactory": "columns",
+    "CONTACT_KINDS": "contacts",
+    "ContactKind": "contacts",
+    "Contacts": "contacts",
+    "ContactSorter": "contacts",
+    "workspace_framing": "framing",
+    "GeomShape": "model_shapes",
+    "model_shapes": "model_shapes",
+    "shape_archetype": "model_shapes",
+    "MotionPaths": "motion_trace",
+    "MotionTrace": "motion_trace",
+    "TraceSample": "motion_trace",
+    "RecordingReader": "reader",
+    "TimedText": "reader",
+    "ViewInfo": "reader",
+    "verify_recording": "reader",
+    "RunRecording": "run_recording",
+    "TextLevel": "run_recording",
+    "entity_path": "run_recording",
+    "SimSampler": "sampler",
+    "CONTACT_ARROW_M_PER_N": "scene_recorder",
+    "SceneRecorder": "scene_recorder",
+    "body_entity": "scene_recorder",
+    "SENSING_SERIES": "sensing_recorder",
+    "SensingRecorder": "sensing_recorder",
+    "STATUS_COLORS": "tree_recorder",
+    "TreeRecorder": "tree_recorder",
+    "lane_entities": "tree_recorder",
+    "status_entity": "tree_recorder",
+    "TrialRecording": "trial_recording",
+    "open_trial_recording": "trial_recording",
+    "WorldRecorder": "world_recorder",
+}
+
+
+def __getattr__(name: str) -> Any:
+    """The exported ``name``, imported from its module on first use."""
+    module = _SOURCE.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value
+    return value
+
 
 __all__ = (
     "CAMERA_DEPTH",

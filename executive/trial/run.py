@@ -23,7 +23,6 @@ from pathlib import Path
 
 from common import REPO_ROOT
 from executive.recording.motion_trace import MotionTrace
-from executive.recording.trial_recording import open_trial_recording
 from executive.runner import Runner, RunObserver, RunSettings, SimClock
 from executive.trees.builder import build_tree
 from executive.trees.loader import load_tree
@@ -129,6 +128,10 @@ def run_trial(
     ]
     recording = None
     if request.rrd is not None:
+        # Imported here: Rerun takes half a second to import, and only a run that
+        # writes a recording needs it.
+        from executive.recording.trial_recording import open_trial_recording
+
         # The recorders only read the Sim: a recorded run computes the same.
         opened = open_trial_recording(
             request.rrd,
