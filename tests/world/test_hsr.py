@@ -213,8 +213,20 @@ def test_bumper_senses_what_the_base_runs_into(tmp_path) -> None:
         sim.reset(0)
         assert hsr.bumper_force_N() == 0.0  # the wheels on the floor do not count
         hsr.command_base_velocity(0.2, 0.0, 0.0)
+        hsr.command_joint_positions({"arm_flex_joint": -1.0})
         sim.advance(2.0)
         assert hsr.bumper_force_N() > 50.0
+        # The safety monitor's one read gives what the three reads give.
+        joints = ("arm_lift_joint", "arm_flex_joint")
+        for _ in range(2):  # the second through the cached addresses
+            readings = hsr.safety_readings(joints)
+            efforts = hsr.joint_efforts(joints)
+            assert readings == [
+                *hsr.wrist_force_N().tolist(),
+                *(efforts[j] for j in joints),
+                hsr.bumper_force_N(),
+            ]
+        assert all(value != 0.0 for value in readings)  # no idle zeros compared
 
 
 def test_joint_efforts_carry_the_load_not_the_arm(

@@ -121,6 +121,10 @@ class FakeHSR:
     def bumper_force_N(self) -> float:
         return self.bumper_N
 
+    def safety_readings(self, effort_joints: typing.Sequence[str]) -> list[float]:
+        efforts = [self.efforts[j] for j in effort_joints]
+        return [*self.wrist_N.tolist(), *efforts, self.bumper_N]
+
     def base_velocity_command(self) -> np.ndarray:
         return np.zeros(3)
 

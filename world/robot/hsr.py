@@ -117,6 +117,7 @@ class HSR:
         self._ft_force = ix.sensor_slice(FT_FORCE_SENSOR)
         self._ft_torque = ix.sensor_slice(FT_TORQUE_SENSOR)
         self._actuators = {j: ix.actuator_id(j) for j in (*ARM_JOINTS, *HEAD_JOINTS)}
+        self._effort_gather: dict[tuple[str, ...], NDArray[np.intp]] = {}
         names = sim.scene.sensors
         self._bumper = ix.sensor_slice(names.bumper)
         self._left = ix.sensor_slice(names.left_finger_all)
@@ -283,6 +284,33 @@ class HSR:
         """
         force = self._sim.data.actuator_force
         return {j: float(force[self._actuators[j]]) for j in names}
+
+    def safety_readings(self, effort_joints: Sequence[str]) -> list[float]:
+        """The wrist force, the named joints' efforts and the bumper force, at once.
+
+        What :meth:`wrist_force_N`, :meth:`joint_efforts` and :meth:`bumper_force_N`
+        give, the same values, in one read for a monitor that watches them every
+        control period.
+
+        Args:
+            effort_joints: arm or head joints.
+
+        Returns:
+            ``[fx, fy, fz]`` of the wrist sensor [N], then one effort per joint of
+            ``effort_joints`` [N or N m], then the bumper's force [N].
+        """
+        key = tuple(effort_joints)
+        index = self._effort_gather.get(key)
+        if index is None:
+            index = np.array([self._actuators[j] for j in key], dtype=np.intp)
+            self._effort_gather[key] = index
+        data = self._sim.data
+        s = data.sensordata
+        values: list[float] = s[self._ft_force].tolist()
+        values += data.actuator_force[index].tolist()
+        _, b1, b2, b3 = s[self._bumper].tolist()
+        values.append(math.sqrt(b1 * b1 + b2 * b2 + b3 * b3))
+        return values
 
     def bumper_force_N(self) -> float:
         """Force on the base's bumper ring [N] (0 when nothing touches it)."""

@@ -156,6 +156,10 @@ class SafetyMonitor:
         the arm's base frame, where a held weight does not turn with the wrist.
         """
         fx, fy, fz = self._hsr.wrist_force_N().tolist()
+        return self._wrist_change(fx, fy, fz)
+
+    def _wrist_change(self, fx: float, fy: float, fz: float) -> float:
+        """:meth:`wrist_change_N` from a reading of the force [N]."""
         x0, y0, z0 = self._wrist0
         dx, dy, dz = fx - x0, fy - y0, fz - z0
         change = math.sqrt(dx * dx + dy * dy + dz * dz)
@@ -177,20 +181,23 @@ class SafetyMonitor:
                 this period (the contact guard does), else ``None`` to read it.
         """
         lim = self._limits
-        hsr = self._hsr
-        wrist = self.wrist_change_N() if wrist_change_N is None else wrist_change_N
+        # One read of everything watched (HSR.safety_readings), then the checks in
+        # order: the wrist, the lift, the shoulder, the bumper.
+        fx, fy, fz, lift, flex, bumper = self._hsr.safety_readings(WATCHED_JOINTS)
+        if wrist_change_N is None:
+            wrist = self._wrist_change(fx, fy, fz)
+        else:
+            wrist = wrist_change_N
         if wrist > lim.wrist_force_N:
             limit = lim.wrist_force_N
             return f"wrist force changed by {wrist:.1f} N (limit {limit:.1f} N)"
-        efforts = hsr.joint_efforts(WATCHED_JOINTS)
-        lift, flex = abs(efforts[WATCHED_JOINTS[0]]), abs(efforts[WATCHED_JOINTS[1]])
+        lift, flex = abs(lift), abs(flex)
         if lift > lim.lift_effort_N:
             return f"arm lift effort {lift:.1f} N (limit {lim.lift_effort_N:.1f} N)"
         if flex > lim.flex_effort_Nm:
             return (
                 f"shoulder effort {flex:.1f} N m (limit {lim.flex_effort_Nm:.1f} N m)"
             )
-        bumper = hsr.bumper_force_N()
         if bumper > lim.bumper_force_N:
             return f"base bumper {bumper:.1f} N (limit {lim.bumper_force_N:.1f} N)"
         return None
