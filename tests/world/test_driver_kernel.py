@@ -418,3 +418,18 @@ def test_arm_velocities_by_array_take_the_arm_joints_only() -> None:
     with pytest.raises(UnknownNameError, match="commandable joint"):
         hsr.command_joint_velocities({GRIPPER_JOINT: 0.1})
     assert set(BASE_JOINTS).isdisjoint(COMMANDABLE_JOINTS)
+
+
+def test_the_drivers_state_layout_is_the_kernels() -> None:
+    from world.robot import _driver_kernel as kernel
+    from world.robot import drivers
+
+    assert (drivers.BASE_TARGET, drivers.BASE_APPLIED) == (
+        kernel.BASE_TARGET,
+        kernel.BASE_APPLIED,
+    )
+    assert (drivers.GRIPPER_GOAL, drivers.GRIPPER_BEFORE, drivers.GRIPPER_EFFORT) == (
+        kernel.GRIPPER_GOAL,
+        kernel.GRIPPER_BEFORE,
+        kernel.GRIPPER_EFFORT,
+    )

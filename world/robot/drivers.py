@@ -45,6 +45,13 @@ __all__ = (
 COMMANDABLE_JOINTS: tuple[str, ...] = (*ARM_JOINTS, *HEAD_JOINTS)
 
 
+#: The rows of the base's state and the entries of the gripper's, as
+#: ``world.robot._driver_kernel`` lays them out (not imported from it here: numba
+#: takes a while to import, and only a process that runs the robot needs it).
+BASE_TARGET, BASE_APPLIED = 0, 1
+GRIPPER_GOAL, GRIPPER_BEFORE, GRIPPER_EFFORT = 0, 1, 2
+
+
 def _clip(value: float, low: float, high: float) -> float:
     return low if value < low else high if value > high else value
 
@@ -102,13 +109,13 @@ class BaseDriver:
     @property
     def target(self) -> NDArray[np.float64]:
         """Commanded (vx [m/s], vy [m/s], wz [rad/s]) in the base frame, clipped."""
-        target: NDArray[np.float64] = self._state[0].copy()
+        target: NDArray[np.float64] = self._state[BASE_TARGET].copy()
         return target
 
     @property
     def applied(self) -> NDArray[np.float64]:
         """Velocity applied this period after the acceleration ramp (base frame)."""
-        applied: NDArray[np.float64] = self._state[1].copy()
+        applied: NDArray[np.float64] = self._state[BASE_APPLIED].copy()
         return applied
 
     def command(self, vx_mps: float, vy_mps: float, wz_radps: float) -> None:
@@ -301,25 +308,25 @@ class GripperDriver:
     @property
     def effort_N(self) -> float | None:
         """The grip force held per finger [N], or ``None`` in position mode."""
-        effort = float(self._state[2])
+        effort = float(self._state[GRIPPER_EFFORT])
         return None if math.isnan(effort) else effort
 
     def command_width(self, width_m: float) -> None:
         """Open or close to ``width_m`` between the fingertips [m]."""
         angle = self._robot.gripper.angle_for_width(width_m)
         state = self._state
-        state[0] = _clip(angle, self._low, self._high)
-        if not math.isnan(state[2]):  # leaving effort mode: ramp from the fingers
-            before = float(self._qpos_array[self._qadr])
-            state[1] = before
+        state[GRIPPER_GOAL] = _clip(angle, self._low, self._high)
+        if not math.isnan(state[GRIPPER_EFFORT]):  # leaving effort mode: ramp from
+            before = float(self._qpos_array[self._qadr])  # where the fingers are
+            state[GRIPPER_BEFORE] = before
             self._ctrl_array[self._ctrl] = before
-        state[2] = math.nan
+        state[GRIPPER_EFFORT] = math.nan
         if self._sim.step_index == self._tick_step:
             self._apply(new_period=False)
 
     def command_effort(self, effort_N: float) -> None:
         """Close and hold a grip force of ``effort_N`` per finger [N] (>= 0)."""
-        self._state[2] = max(0.0, float(effort_N))
+        self._state[GRIPPER_EFFORT] = max(0.0, float(effort_N))
         if self._sim.step_index == self._tick_step:
             self._apply(new_period=False)
 
