@@ -77,11 +77,21 @@ def _spec(root: Path, name: str) -> CampaignSpec | None:
     return None
 
 
+#: Records already read, by file, size and modification time: one render reads a
+#: campaign for several blocks, and a check followed by a rewrite renders twice.
+_READ: dict[tuple[Path, int, int], tuple[TrialResult, ...]] = {}
+
+
 def _records(root: Path, name: str) -> list[TrialResult]:
     path = results_file(root / name)
     if path is None:
         raise FileNotFoundError(f"{root / name} has no trials.jsonl(.gz)")
-    return read_results(path)
+    stat = path.stat()
+    key = (path.resolve(), stat.st_size, stat.st_mtime_ns)
+    records = _READ.get(key)
+    if records is None:
+        records = _READ[key] = tuple(read_results(path))
+    return list(records)
 
 
 def _interval(successes: int, trials: int) -> str:
