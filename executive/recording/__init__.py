@@ -52,7 +52,6 @@ if TYPE_CHECKING:
     from executive.recording.framing import workspace_framing
     from executive.recording.model_shapes import (
         GeomShape,
-        model_shapes,
         shape_archetype,
     )
     from executive.recording.motion_trace import MotionPaths, MotionTrace, TraceSample
@@ -88,7 +87,9 @@ if TYPE_CHECKING:
         WorldRecorder,
     )
 
-#: Where each name below comes from. A name is imported on first use (PEP 562):
+#: Where each name below comes from (``model_shapes``, the function, is not among
+#: them: the name is its module's, which is what a package attribute of that name
+#: is once anything imports the module). A name is imported on first use (PEP 562):
 #: importing this package, or a module of it that needs no Rerun (``motion_trace``,
 #: which every trial's record uses), does not load Rerun (half a second), which
 #: only a run that writes a recording needs.
@@ -120,7 +121,6 @@ _SOURCE: dict[str, str] = {
     "ContactSorter": "contacts",
     "workspace_framing": "framing",
     "GeomShape": "model_shapes",
-    "model_shapes": "model_shapes",
     "shape_archetype": "model_shapes",
     "MotionPaths": "motion_trace",
     "MotionTrace": "motion_trace",
@@ -205,7 +205,6 @@ __all__ = (
     "default_blueprint",
     "entity_path",
     "lane_entities",
-    "model_shapes",
     "open_trial_recording",
     "shape_archetype",
     "status_entity",
