@@ -124,14 +124,13 @@ class BaseDriver:
             self._state, self._max_speed, float(vx_mps), float(vy_mps), float(wz_radps)
         )
         if self._sim.step_index == self._tick_step:
-            self._ramp(new_period=False)  # same instant as the tick: redo the ramp
+            self._redo_period()  # same instant as the tick: redo the ramp
 
-    def tick(self) -> None:
-        """Start a new period: ramp from the last period's velocity."""
-        self._tick_step = self._sim.step_index
-        self._ramp(new_period=True)
+    def _redo_period(self) -> None:
+        """This period's part again, after a command at the tick's instant.
 
-    def _ramp(self, *, new_period: bool) -> None:
+        The period itself starts in ``HSRDrivers.update`` (one compiled call).
+        """
         self._ramp_kernel(
             self._state,
             self._max_step,
@@ -139,7 +138,7 @@ class BaseDriver:
             self._ctrl,
             self._qpos_array,
             self._yaw_adr,
-            new_period,
+            False,  # not a new period: redo the one that began at this step
         )
 
 
@@ -234,7 +233,7 @@ class JointDriver:
                 mode[k] = True
             self._target[k] = _clip(float(q), low, high)
         if self._sim.step_index == self._tick_step:
-            self._follow(new_period=False)
+            self._redo_period()
 
     def position_targets(self) -> dict[str, float]:
         """Joints in position mode and their targets."""
@@ -244,12 +243,11 @@ class JointDriver:
             if self._position_mode[k]
         }
 
-    def tick(self) -> None:
-        """Update the rates of joints in position mode."""
-        self._tick_step = self._sim.step_index
-        self._follow(new_period=True)
+    def _redo_period(self) -> None:
+        """This period's part again, after a command at the tick's instant.
 
-    def _follow(self, *, new_period: bool) -> None:
+        The period itself starts in ``HSRDrivers.update`` (one compiled call).
+        """
         self._follow_kernel(
             self._position_mode,
             self._target,
@@ -261,7 +259,7 @@ class JointDriver:
             self._vmax,
             self._amax,
             self._period,
-            new_period,
+            False,  # not a new period: redo the one that began at this step
         )
 
 
@@ -322,13 +320,13 @@ class GripperDriver:
             self._ctrl_array[self._ctrl] = before
         state[GRIPPER_EFFORT] = math.nan
         if self._sim.step_index == self._tick_step:
-            self._apply(new_period=False)
+            self._redo_period()
 
     def command_effort(self, effort_N: float) -> None:
         """Close and hold a grip force of ``effort_N`` per finger [N] (>= 0)."""
         self._state[GRIPPER_EFFORT] = max(0.0, float(effort_N))
         if self._sim.step_index == self._tick_step:
-            self._apply(new_period=False)
+            self._redo_period()
 
     def grip_torque_Nm(self, effort_N: float) -> float:
         """Motor torque for a per-finger force [N m], within the torque limit.
@@ -344,12 +342,11 @@ class GripperDriver:
             )
         )
 
-    def tick(self) -> None:
-        """Advance the position ramp or refresh the effort set point."""
-        self._tick_step = self._sim.step_index
-        self._apply(new_period=True)
+    def _redo_period(self) -> None:
+        """This period's part again, after a command at the tick's instant.
 
-    def _apply(self, *, new_period: bool) -> None:
+        The period itself starts in ``HSRDrivers.update`` (one compiled call).
+        """
         self._apply_kernel(
             self._state,
             self._ctrl_array,
@@ -357,7 +354,7 @@ class GripperDriver:
             self._qpos_array,
             self._qadr,
             self._params,
-            new_period,
+            False,  # not a new period: redo the one that began at this step
         )
 
 
@@ -482,8 +479,11 @@ class HSRDrivers:
     def update(self, time_s: float) -> None:
         """Tick every driver (``time_s`` is unused: the drivers read the sim).
 
-        The following-error limit, then the base, the joints and the gripper, as
-        their own :meth:`tick` methods would, in one compiled call.
+        The following-error limit, then the base's ramp, the joints' position
+        profiles and the gripper's set point, in one compiled call
+        (``_driver_kernel.tick``): the one path a period takes. A command issued
+        at the same instant afterwards redoes its own driver's part of the period
+        (its ``_redo_period``), which is why each driver remembers the step.
         """
         del time_s
         step = self._sim.step_index
