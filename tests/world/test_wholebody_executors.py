@@ -36,10 +36,10 @@ from world.wholebody.follow import FollowMotionExecutor
 from world.wholebody.goals import (
     ArmConfigurationGoal,
     BasePoseGoal,
+    FeedbackLog,
     FollowMotionGoal,
     Goal,
     GoalState,
-    MotionFeedback,
     MotionOutcome,
 )
 from world.wholebody.linear_motion import LinearMotion
@@ -501,7 +501,7 @@ def test_server_dispatches_each_goal_type_to_its_executor(
 
     def spy(cls: type[GoalExecutor[typing.Any]]) -> server_module.ExecutorFactory:
         def factory(
-            context: ExecutorContext, goal: object, feedback: list[MotionFeedback]
+            context: ExecutorContext, goal: object, feedback: FeedbackLog
         ) -> GoalExecutor[typing.Any]:
             built.append(cls(context, goal, feedback))
             return built[-1]
@@ -548,7 +548,7 @@ def test_server_dispatches_each_goal_type_to_its_executor(
 def test_follow_start_refuses_an_unreachable_goal_before_moving(robot) -> None:
     sim, hsr, context = robot
     sim.reset(0)
-    feedback: list[MotionFeedback] = []
+    feedback = FeedbackLog()
     goal = FollowMotionGoal(
         motion=LinearMotion(), goal_world=np.array([0.5, 0.078, 2.0]), duration_s=4.0
     )
@@ -562,14 +562,14 @@ def test_follow_start_refuses_an_unreachable_goal_before_moving(robot) -> None:
     assert finish.error_m == pytest.approx(
         float(np.linalg.norm(goal.goal_world - here))
     )
-    assert feedback == []
+    assert len(feedback) == 0
     assert np.all(hsr.base_velocity_command() == 0.0)
 
 
 def test_configuration_start_refuses_targets_outside_the_limits(robot) -> None:
     sim, hsr, context = robot
     sim.reset(0)
-    feedback: list[MotionFeedback] = []
+    feedback = FeedbackLog()
     goal = ArmConfigurationGoal(
         positions={"arm_lift_joint": 0.9, "arm_flex_joint": -0.5}, name="too-high"
     )
@@ -580,14 +580,14 @@ def test_configuration_start_refuses_targets_outside_the_limits(robot) -> None:
     assert "arm_lift_joint" in finish.message
     assert "arm_flex_joint" not in finish.message
     assert math.isinf(finish.error_m)
-    assert feedback == []
+    assert len(feedback) == 0
 
 
 def test_an_executor_runs_on_its_own(robot) -> None:
     # No server: the test plays the server's part, one step per control period.
     sim, hsr, context = robot
     sim.reset(0)
-    feedback: list[MotionFeedback] = []
+    feedback = FeedbackLog()
     goal = BasePoseGoal(x_m=-0.1, y_m=0.05, yaw_rad=0.0)
     executor = BasePoseExecutor(context, goal, feedback)
     assert executor.start(hsr.time_s) is None

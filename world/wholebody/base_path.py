@@ -57,7 +57,7 @@ from world.rotations import wrap_angle
 from world.wholebody._vector import norm
 from world.wholebody.context import ExecutorContext
 from world.wholebody.executor import Finish, GoalExecutor
-from world.wholebody.goals import BasePathGoal, MotionFeedback, MotionOutcome
+from world.wholebody.goals import BasePathGoal, FeedbackLog, MotionOutcome
 
 __all__ = ("TIMEOUT_MARGIN_S", "BasePathExecutor", "Polyline")
 
@@ -148,7 +148,7 @@ class BasePathExecutor(GoalExecutor[BasePathGoal]):
         self,
         context: ExecutorContext,
         goal: BasePathGoal,
-        feedback: list[MotionFeedback],
+        feedback: FeedbackLog,
     ) -> None:
         super().__init__(context, goal, feedback)
         limits = self._hsr.spec.base
@@ -311,14 +311,12 @@ class BasePathExecutor(GoalExecutor[BasePathGoal]):
         """
         length = self._path.length_m
         self._feedback_log.append(
-            MotionFeedback(
-                time_s=self._hsr.time_s,
-                planned_world=np.array([carrot[0], carrot[1], 0.0]),
-                executed_world=np.array([here[0], here[1], 0.0]),
-                m_cap=1.0,
-                sigma_min=math.nan,
-                base_velocity=self._hsr.base_velocity_command(),
-                phase=(length - self._s_m) / length if length > 0.0 else 0.0,
-                cross_track_m=cross_track_m,
-            )
+            self._hsr.time_s,
+            np.array([carrot[0], carrot[1], 0.0]),
+            np.array([here[0], here[1], 0.0]),
+            1.0,
+            math.nan,
+            self._hsr.base_velocity_command(),
+            (length - self._s_m) / length if length > 0.0 else 0.0,
+            cross_track_m,
         )

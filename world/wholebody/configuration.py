@@ -26,7 +26,7 @@ from world.errors import WorldError
 from world.robot.names import ARM_JOINTS, HEAD_JOINTS
 from world.wholebody.context import ExecutorContext
 from world.wholebody.executor import Finish, GoalExecutor
-from world.wholebody.goals import ArmConfigurationGoal, MotionFeedback, MotionOutcome
+from world.wholebody.goals import ArmConfigurationGoal, FeedbackLog, MotionOutcome
 from world.wholebody.linear_motion import min_jerk, min_jerk_rate
 from world.wholebody.stall import StallDetector
 
@@ -62,7 +62,7 @@ class ArmConfigurationExecutor(GoalExecutor[ArmConfigurationGoal]):
         self,
         context: ExecutorContext,
         goal: ArmConfigurationGoal,
-        feedback: list[MotionFeedback],
+        feedback: FeedbackLog,
     ) -> None:
         unknown = [j for j in goal.positions if j not in _MOVABLE]
         if unknown:
@@ -138,8 +138,14 @@ class ArmConfigurationExecutor(GoalExecutor[ArmConfigurationGoal]):
             hsr.command_joint_positions(dict(goal.positions))
         errors = np.abs(current - self._target)
         self._error = error = float(errors.max()) if errors.size else 0.0
-        T_wg = self._context.grasp_point_pose()
-        self._feedback(T_wg[:3, 3], T_wg[:3, 3])
+        # The grasp point as feedback: located from this reading when read.
+        context = self._context
+        self._feedback_log.append_located(
+            hsr.time_s,
+            context.grasp_point_pose_at,
+            context.joint_vector(),
+            hsr.base_velocity_command(),
+        )
         if error < goal.tolerance:
             return Finish(
                 outcome=MotionOutcome.SUCCEEDED,

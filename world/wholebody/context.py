@@ -151,7 +151,11 @@ class ExecutorContext:
 
     def grasp_point_pose(self) -> FloatArray:
         """Where the grasp point is now (4, 4), from the compiled chain."""
-        return self.grasp_chain.pose_and_jacobian(self.joint_vector())[0]
+        return self.grasp_point_pose_at(self.joint_vector())
+
+    def grasp_point_pose_at(self, values: FloatArray) -> FloatArray:
+        """The grasp point's pose (4, 4) at a :meth:`joint_vector` reading."""
+        return self.grasp_chain.pose_and_jacobian(values)[0]
 
     def grasp_point(
         self, positions: Mapping[str, float]

@@ -20,7 +20,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from world.wholebody.context import ExecutorContext
-from world.wholebody.goals import MotionFeedback, MotionOutcome
+from world.wholebody.goals import FeedbackLog, MotionOutcome
 
 __all__ = ("Finish", "GoalExecutor")
 
@@ -61,9 +61,9 @@ class GoalExecutor(abc.ABC, Generic[GoalT]):
     * Both sense and command only through ``context.hsr``; they never step the
       sim, sleep or read the wall clock, and never hold the robot or build a
       result themselves: on a :class:`Finish` the server does.
-    * Each :meth:`step` appends one :class:`MotionFeedback` to ``feedback`` (the
-      goal's history, which the server owns and only reads); :meth:`_feedback`
-      builds it.
+    * Each :meth:`step` appends one period to ``feedback`` (the goal's
+      :class:`~world.wholebody.goals.FeedbackLog`, which the server owns and
+      only reads); :meth:`_feedback` logs it.
     * :attr:`error_m` is the goal's latest error (``inf`` until measured): the
       server reports it when it ends the goal itself, on a cancel or a safety
       stop, which may come between any two steps.
@@ -78,7 +78,7 @@ class GoalExecutor(abc.ABC, Generic[GoalT]):
         self,
         context: ExecutorContext,
         goal: GoalT,
-        feedback: list[MotionFeedback],
+        feedback: FeedbackLog,
     ) -> None:
         self._context = context
         self._hsr = context.hsr
@@ -132,13 +132,11 @@ class GoalExecutor(abc.ABC, Generic[GoalT]):
     ) -> None:
         """Append this period's feedback (positions (3,) [m], copied)."""
         self._feedback_log.append(
-            MotionFeedback(
-                time_s=self._hsr.time_s,
-                planned_world=planned.copy(),
-                executed_world=executed.copy(),
-                m_cap=m_cap,
-                sigma_min=sigma_min,
-                base_velocity=self._hsr.base_velocity_command(),
-                phase=phase,
-            )
+            self._hsr.time_s,
+            planned,
+            executed,
+            m_cap,
+            sigma_min,
+            self._hsr.base_velocity_command(),
+            phase,
         )

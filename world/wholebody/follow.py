@@ -32,7 +32,7 @@ from world.robot.names import ARM_JOINTS
 from world.wholebody._vector import norm
 from world.wholebody.context import ARM_IN_VECTOR, BASE_YAW_IN_VECTOR, ExecutorContext
 from world.wholebody.executor import Finish, GoalExecutor
-from world.wholebody.goals import FollowMotionGoal, MotionFeedback, MotionOutcome
+from world.wholebody.goals import FeedbackLog, FollowMotionGoal, MotionOutcome
 from world.wholebody.stall import StallDetector
 
 __all__ = ("FollowMotionExecutor",)
@@ -54,7 +54,7 @@ class FollowMotionExecutor(GoalExecutor[FollowMotionGoal]):
         self,
         context: ExecutorContext,
         goal: FollowMotionGoal,
-        feedback: list[MotionFeedback],
+        feedback: FeedbackLog,
     ) -> None:
         super().__init__(context, goal, feedback)
         self._T_world_frame = np.eye(4)

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import enum
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -21,6 +21,7 @@ __all__ = (
     "ArmConfigurationGoal",
     "BasePathGoal",
     "BasePoseGoal",
+    "FeedbackLog",
     "FollowMotionGoal",
     "Goal",
     "GoalState",
@@ -278,6 +279,140 @@ class MotionFeedback:
     cross_track_m: float = math.nan
 
 
+#: One period's numbers as the control loop logs them: time, planned, executed,
+#: m_cap, sigma_min, base velocity, phase, cross-track, and the joint reading the
+#: grasp point is located from on read (then planned and executed are ``None``).
+_Entry = tuple[
+    float,
+    "FloatArray | None",
+    "FloatArray | None",
+    float,
+    float,
+    FloatArray,
+    float,
+    float,
+    "tuple[Callable[[FloatArray], FloatArray], FloatArray] | None",
+]
+
+
+class FeedbackLog:
+    """A goal's feedback history: one entry per control period, made on read.
+
+    The control loop appends each period's numbers (a tuple, its arrays copied);
+    the :class:`MotionFeedback` values are made the first time someone reads them
+    (the server's ``feedback`` and ``feedback_history``, a result's ``feedback``,
+    the Rerun trace), once each, so a later read gives the same objects. A
+    campaign's trials read none: their control loop makes no feedback objects.
+
+    A goal that logs the grasp point only as feedback (an arm configuration goal)
+    may log the joint reading and the function that locates the point
+    (:meth:`append_located`): the point is computed on read, the same chain on
+    the same reading, so the same numbers as computing it in the period.
+    """
+
+    __slots__ = ("_built", "_entries")
+
+    def __init__(self) -> None:
+        self._entries: list[_Entry] = []
+        self._built: list[MotionFeedback] = []
+
+    def __len__(self) -> int:
+        return len(self._entries)
+
+    def append(  # noqa: PLR0917 - one period's numbers, in their order
+        self,
+        time_s: float,
+        planned_world: FloatArray,
+        executed_world: FloatArray,
+        m_cap: float,
+        sigma_min: float,
+        base_velocity: FloatArray,
+        phase: float,
+        cross_track_m: float = math.nan,
+    ) -> None:
+        """Log a period: the fields of :class:`MotionFeedback`, in its order.
+
+        ``planned_world`` and ``executed_world`` are copied; ``base_velocity``
+        is kept as given (the robot's command reading is already a copy).
+        """
+        self._entries.append(
+            (
+                time_s,
+                planned_world.copy(),
+                executed_world.copy(),
+                m_cap,
+                sigma_min,
+                base_velocity,
+                phase,
+                cross_track_m,
+                None,
+            )
+        )
+
+    def append_located(
+        self,
+        time_s: float,
+        locate: Callable[[FloatArray], FloatArray],
+        joints: FloatArray,
+        base_velocity: FloatArray,
+    ) -> None:
+        """Log a period whose planned and executed point is the grasp point.
+
+        Args:
+            time_s: sim time [s].
+            locate: the grasp point's pose (4, 4) from a joint reading.
+            joints: the period's joint reading (kept, not copied: the caller
+                reads a new array each period).
+            base_velocity: the commanded base velocity (vx, vy, wz).
+        """
+        self._entries.append(
+            (
+                time_s,
+                None,
+                None,
+                1.0,
+                math.nan,
+                base_velocity,
+                0.0,
+                math.nan,
+                (locate, joints),
+            )
+        )
+
+    def last(self) -> MotionFeedback | None:
+        """The latest feedback, or ``None`` before the first period."""
+        if not self._entries:
+            return None
+        self._build(len(self._entries))
+        return self._built[-1]
+
+    def entries(self) -> tuple[MotionFeedback, ...]:
+        """Every feedback, in order."""
+        self._build(len(self._entries))
+        return tuple(self._built)
+
+    def _build(self, count: int) -> None:
+        for entry in self._entries[len(self._built) : count]:
+            time_s, planned, executed, m_cap, sigma, velocity, phase, cross, at = entry
+            if at is not None:
+                locate, joints = at
+                point = locate(joints)[:3, 3]
+                planned, executed = point.copy(), point.copy()
+            assert planned is not None and executed is not None
+            self._built.append(
+                MotionFeedback(
+                    time_s=time_s,
+                    planned_world=planned,
+                    executed_world=executed,
+                    m_cap=m_cap,
+                    sigma_min=sigma,
+                    base_velocity=velocity,
+                    phase=phase,
+                    cross_track_m=cross,
+                )
+            )
+
+
 @dataclass(frozen=True, slots=True, kw_only=True)
 class MotionResult:
     """How a goal ended.
@@ -288,7 +423,7 @@ class MotionResult:
         time_s: sim time at the end [s].
         error_m: final distance of the grasp point (or base) from the goal [m].
         base_travel_m: distance the base travelled during the goal [m].
-        feedback: every feedback of the goal, in order.
+        log: the goal's feedback history (read it as :attr:`feedback`).
     """
 
     outcome: MotionOutcome
@@ -296,7 +431,12 @@ class MotionResult:
     time_s: float
     error_m: float
     base_travel_m: float
-    feedback: tuple[MotionFeedback, ...] = field(default=(), repr=False)
+    log: FeedbackLog = field(default_factory=FeedbackLog, repr=False, compare=False)
+
+    @property
+    def feedback(self) -> tuple[MotionFeedback, ...]:
+        """Every feedback of the goal, in order (made on first read)."""
+        return self.log.entries()
 
     @property
     def succeeded(self) -> bool:

@@ -35,7 +35,7 @@ from world.robot.readings import BasePose
 from world.wholebody.context import ExecutorContext
 from world.wholebody.executor import Finish
 from world.wholebody.follow import FollowMotionExecutor
-from world.wholebody.goals import FollowMotionGoal, MotionFeedback, MotionOutcome
+from world.wholebody.goals import FeedbackLog, FollowMotionGoal, MotionOutcome
 
 if TYPE_CHECKING:
     # Type-only: at run time it would close an import cycle (the robot's spec
@@ -242,7 +242,7 @@ def preview_follow(
         context.joint_limits,
     )
     context = dataclasses.replace(context, hsr=robot)  # type: ignore[arg-type]
-    feedback: list[MotionFeedback] = []
+    feedback = FeedbackLog()
     executor = FollowMotionExecutor(context, goal, feedback)
     names = kinematics.joint_names
     states = [robot.joint_positions(names)]

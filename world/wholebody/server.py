@@ -40,6 +40,7 @@ from world.wholebody.goals import (
     ArmConfigurationGoal,
     BasePathGoal,
     BasePoseGoal,
+    FeedbackLog,
     FollowMotionGoal,
     Goal,
     GoalState,
@@ -69,9 +70,7 @@ _BASE_X = len(ARM_JOINTS)
 
 #: Builds the executor of one goal from the shared context, the goal and the
 #: goal's feedback history (an executor class is one).
-ExecutorFactory = Callable[
-    [ExecutorContext, Any, list[MotionFeedback]], GoalExecutor[Any]
-]
+ExecutorFactory = Callable[[ExecutorContext, Any, FeedbackLog], GoalExecutor[Any]]
 
 #: The executor of each goal type.
 EXECUTORS: Mapping[type, ExecutorFactory] = MappingProxyType(
@@ -113,7 +112,7 @@ class WholeBodyServer:
         self._goal: Goal | None = None
         self._executor: GoalExecutor[Any] | None = None
         self._result: MotionResult | None = None
-        self._feedback: list[MotionFeedback] = []
+        self._feedback = FeedbackLog()
         self._travel = BaseTravel()
         safety = self._context.params.safety
         self._history = PoseHistory(
@@ -174,12 +173,12 @@ class WholeBodyServer:
     @property
     def feedback(self) -> MotionFeedback | None:
         """The latest feedback of the current goal."""
-        return self._feedback[-1] if self._feedback else None
+        return self._feedback.last()
 
     @property
     def feedback_history(self) -> tuple[MotionFeedback, ...]:
         """Every feedback of the current (or last) goal."""
-        return tuple(self._feedback)
+        return self._feedback.entries()
 
     def positions(self) -> dict[str, float]:
         """The joint positions now, as the server's kinematics reads them.
@@ -213,7 +212,7 @@ class WholeBodyServer:
                 f"valid goals: {', '.join(t.__name__ for t in EXECUTORS)} (add the "
                 "goal's executor to world.wholebody.server.EXECUTORS)"
             )
-        feedback: list[MotionFeedback] = []
+        feedback = FeedbackLog()
         executor = factory(self._context, goal, feedback)
         if self._state is GoalState.ACTIVE:
             self.cancel()
@@ -300,7 +299,7 @@ class WholeBodyServer:
         self._goal = None
         self._executor = None
         self._result = None
-        self._feedback = []
+        self._feedback = FeedbackLog()
         self._travel = BaseTravel()
 
     def _finish(self, finish: Finish) -> None:
@@ -323,5 +322,5 @@ class WholeBodyServer:
             time_s=self._hsr.time_s,
             error_m=float(finish.error_m),
             base_travel_m=self._travel.distance_m,
-            feedback=tuple(self._feedback),
+            log=self._feedback,
         )
