@@ -27,9 +27,10 @@ import math
 import numpy as np
 from numba import njit
 
+from primitives import _step_layout as L
 from primitives.end_blend import END_SHARE
 
-__all__ = ("advance", "advance_to", "point", "read_out", "refresh")
+__all__ = ("advance", "advance_to", "point", "read_out", "refresh", "step")
 
 #: Below this normaliser the Gaussians are rescaled before they are summed.
 UNDERFLOW = 1e-200
@@ -287,3 +288,37 @@ def advance_to(  # noqa: PLR0917
         )  # fmt: skip
         remaining -= dt
     return x, remaining
+
+
+@njit(cache=True)
+def step(  # noqa: PLR0917 - numba takes positional arguments
+    x0: float,
+    dt: float,
+    tau: float,
+    alpha_x: float,
+    gain: float,
+    stiffness: float,
+    hoffmann: bool,
+    end_phase: float,
+    corrected: bool,
+    coupled: bool,
+    vec: np.ndarray,
+    basis: np.ndarray,
+    weights_aug: np.ndarray,
+    sums: np.ndarray,
+    matrix: np.ndarray,
+) -> tuple[float, float]:
+    """:func:`advance` on the stepper's packed state (:mod:`primitives._step_layout`).
+
+    The rows of ``vec`` and ``basis`` are the arrays :func:`advance` takes, in
+    one argument each: the same arithmetic on the same numbers.
+    """
+    extra = vec[L.EXTRA : L.EXTRA + 2] if coupled else vec[L.NO_EXTRA : L.NO_EXTRA + 2]
+    return advance(
+        x0, dt, tau, alpha_x, gain, vec[L.EXECUTED], vec[L.ROWS : L.ROWS + 6], matrix,
+        vec[L.CONSTANT : L.CONSTANT + 2], extra, basis[L.CENTRES], basis[L.WIDTHS],
+        weights_aug, basis[L.EXPONENT], sums, vec[L.START], vec[L.GOAL], stiffness,
+        hoffmann, vec[L.SHAPE], vec[L.SHAPE_RATE], vec[L.INPUT], vec[L.INPUT_RATE],
+        end_phase, corrected, vec[L.FIX_GOAL], vec[L.SHORTFALL],
+        vec[L.VELOCITY_SHORTFALL], vec[L.OUT_Y], vec[L.OUT_YD],
+    )  # fmt: skip

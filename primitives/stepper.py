@@ -30,6 +30,7 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from primitives import _step_layout as L
 from primitives._hold import Discretisation, discretise
 from primitives.coupling import CouplingTerm
 from primitives.dmp import DEFAULT_DT_S, DMP
@@ -38,6 +39,8 @@ from primitives.errors import InvalidArgumentError, MotionNotStartedError
 from primitives.trajectory import Trajectory
 
 __all__ = ("DEFAULT_PHASE_STOP_GAIN", "DMPStepper", "coupled_rollout")
+
+FloatArray = NDArray[np.float64]
 
 #: :math:`\alpha_{px}` in [1/m^2]: a lag of 3.2 cm halves the phase speed, 10 cm
 #: slows it elevenfold (the server's tracking error is a few millimetres).
@@ -89,32 +92,44 @@ class DMPStepper:
         self._d = dmp.alpha_y
         self._alpha_x = dmp.alpha_x
         self._hoffmann = dmp.formulation == "hoffmann"
-        self._centres = dmp.basis.centres
-        self._widths = dmp.basis.widths
+        # The packed state (primitives._step_layout): the attributes below are
+        # views of its rows, the compiled step takes the two arrays whole.
+        self._vec = np.zeros((L.VECTOR_ROWS, self._n))
+        self._basis = np.empty((3, dmp.n_basis))
+        self._centres: FloatArray = self._basis[L.CENTRES]
+        self._widths: FloatArray = self._basis[L.WIDTHS]
+        self._exponent: FloatArray = self._basis[L.EXPONENT]
+        self._centres[:] = dmp.basis.centres
+        self._widths[:] = dmp.basis.widths
         self._x_point = 1.0
         self._end_phase = math.exp(-dmp.alpha_x) * (1.0 + _PHASE_END_SLACK)
         # [W^T | 1]: one product gives the weighted sums and the normaliser.
         self._weights_aug = np.ascontiguousarray(
             np.concatenate([dmp.weights.T, np.ones((dmp.n_basis, 1))], axis=1)
         )
-        self._exponent = np.empty(dmp.n_basis)
         self._sums = np.empty((2, self._weights_aug.shape[1]))
         self._started = False
         self._tau = dmp.duration_s
         self._x = 1.0
-        self._y0 = dmp.start.copy()
-        self._g = dmp.goal.copy()
-        self._rows = np.zeros((6, self._n))
-        self._s = np.zeros(self._n)
-        self._ds = np.zeros(self._n)
-        self._a = np.zeros(self._n)
-        self._b = np.zeros(self._n)
+        vec = self._vec
+        self._y0: FloatArray = vec[L.START]
+        self._g: FloatArray = vec[L.GOAL]
+        self._y0[:] = dmp.start
+        self._g[:] = dmp.goal
+        self._rows: FloatArray = vec[L.ROWS : L.ROWS + 6]
+        self._s: FloatArray = vec[L.SHAPE]
+        self._ds: FloatArray = vec[L.SHAPE_RATE]
+        self._a: FloatArray = vec[L.INPUT]
+        self._b: FloatArray = vec[L.INPUT_RATE]
+        self._lagging: FloatArray = vec[L.EXECUTED]
+        self._fix_rows: FloatArray = vec[L.FIX_GOAL : L.FIX_GOAL + 3]
         self._disc: Discretisation | None = None
         self._matrix = np.zeros((2, 6))
         self._hold_sum = np.zeros(2)
-        self._constant = np.zeros((2, self._n))
-        self._no_extra = np.zeros((2, self._n))
-        self._out = (np.zeros(self._n), np.zeros(self._n))
+        self._constant: FloatArray = vec[L.CONSTANT : L.CONSTANT + 2]
+        self._extra: FloatArray = vec[L.EXTRA : L.EXTRA + 2]
+        self._no_extra: FloatArray = vec[L.NO_EXTRA : L.NO_EXTRA + 2]
+        self._out: tuple[FloatArray, FloatArray] = (vec[L.OUT_Y], vec[L.OUT_YD])
         self._rate = 1.0
         # Imported here, not at the top: numba takes a while to import, and only a
         # process that steps motions needs it.
@@ -154,8 +169,8 @@ class DMPStepper:
         duration = float(duration_s)
         if not (math.isfinite(duration) and duration > 0.0):
             raise InvalidArgumentError(f"duration_s must be > 0, got {duration_s}")
-        self._y0 = self._vector(start, "start").copy()
-        self._g = self._vector(goal, "goal").copy()
+        self._y0[:] = self._vector(start, "start")
+        self._g[:] = self._vector(goal, "goal")
         self._tau = duration
         self._x = 1.0
         self._rows[:] = 0.0
@@ -177,11 +192,11 @@ class DMPStepper:
             InvalidArgumentError: wrong shape or non-finite values.
         """
         self._require_started()
-        self._g = self._vector(goal, "goal").copy()
+        self._g[:] = self._vector(goal, "goal")
         self._refresh_inputs()
         self._rows[2] = self._a
         if self._disc is not None:
-            self._constant = np.multiply.outer(self._hold_sum, self._k * self._g)
+            self._constant[:] = np.multiply.outer(self._hold_sum, self._k * self._g)
         if self._end_at_goal:
             if self._disc is None:
                 self._fix_stale = True
@@ -211,26 +226,25 @@ class DMPStepper:
         if self._fix_stale:
             self._predict_end()
         gain = 0.0
-        lagging = self._out[0]
         if executed is not None and self._gain > 0.0:
-            lagging = self._vector(executed, "executed")
+            self._lagging[:] = self._vector(executed, "executed")
             gain = self._gain
-        rows = self._rows
-        extra = self._no_extra
+        coupled = False
         if self._coupling is not None:
+            coupled = True
             # Held over the step: enters like the constant part K g of the input.
+            rows = self._rows
             accel = self._vector(self._coupling(rows[0], rows[1], self._x), "coupling")
-            extra = np.multiply.outer(self._hold_sum, self._tau * self._tau * accel)
-        corrected, goal, shortfall, velocity_shortfall = self._correction()
+            self._extra[:] = np.multiply.outer(
+                self._hold_sum, self._tau * self._tau * accel
+            )
         # The whole step compiled (primitives._step_kernel): the phase, the shape
-        # at the new phase, the transition and the read-out.
-        self._x, self._rate = self._kernel.advance(
-            self._x, dt_s, self._tau, self._alpha_x, gain, lagging, rows,
-            self._matrix, self._constant, extra, self._centres, self._widths,
-            self._weights_aug, self._exponent, self._sums, self._y0, self._g,
-            self._k, self._hoffmann, self._s, self._ds, self._a, self._b,
-            self._end_phase, corrected, goal, shortfall, velocity_shortfall,
-            self._out[0], self._out[1],
+        # at the new phase, the transition and the read-out, on the packed state
+        # (the end correction's rows are read only when there is one).
+        self._x, self._rate = self._kernel.step(
+            self._x, dt_s, self._tau, self._alpha_x, gain, self._k, self._hoffmann,
+            self._end_phase, self._fix is not None, coupled, self._vec,
+            self._basis, self._weights_aug, self._sums, self._matrix,
         )  # fmt: skip
         self._x_point = self._x
         return self._out[0].copy(), self._out[1].copy()
@@ -330,7 +344,11 @@ class DMPStepper:
         remaining = self._tau * math.log(self._x / math.exp(-self._alpha_x))
         remaining /= self._alpha_x
         copy._step_to_end(dt, remaining, compiled=self._coupling is None)
-        self._fix = EndCorrection(self._g, copy._rows[0], copy._rows[1], self._tau)
+        fix = EndCorrection(self._g.copy(), copy._rows[0], copy._rows[1], self._tau)
+        self._fix = fix
+        self._fix_rows[0] = fix.goal
+        self._fix_rows[1] = fix.shortfall
+        self._fix_rows[2] = fix.velocity_shortfall
         self._read_out()
 
     def _step_to_end(self, dt: float, remaining: float, *, compiled: bool) -> None:
@@ -379,7 +397,7 @@ class DMPStepper:
         self._matrix[:, :2] = disc.transition
         self._matrix[:, 2:] = disc.gains.T
         self._hold_sum = disc.gains[0] + disc.gains[2]
-        self._constant = np.multiply.outer(self._hold_sum, self._k * self._g)
+        self._constant[:] = np.multiply.outer(self._hold_sum, self._k * self._g)
 
     def _point(self, x: float) -> None:
         """Evaluate the shape at phase ``x`` and the input parts built from it."""

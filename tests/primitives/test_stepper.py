@@ -261,3 +261,52 @@ def test_the_end_is_predicted_by_the_same_steps_compiled(position: DMP) -> None:
     (rows_a, x_a, y_a), (rows_b, x_b, y_b) = ends
     assert np.array_equal(rows_a, rows_b) and x_a == x_b and np.array_equal(y_a, y_b)
     assert x_a < 0.02  # it stepped to about the end (alpha_x = ln 100)
+
+
+@pytest.mark.parametrize("corrected", [False, True])
+@pytest.mark.parametrize("coupled", [False, True])
+def test_the_packed_step_is_the_step_on_separate_arrays(
+    corrected: bool, coupled: bool
+) -> None:
+    """``_step_kernel.step`` reads its arrays from the packed state's rows: the
+    same numbers, bit for bit, as :func:`advance` on separate arrays."""
+    from primitives import _step_kernel as kernel
+    from primitives import _step_layout as L
+
+    rng = np.random.default_rng(7)
+    n, nb = 3, 12
+    vec, basis = rng.normal(size=(L.VECTOR_ROWS, n)), rng.normal(size=(3, nb))
+    basis[L.WIDTHS] = np.abs(basis[L.WIDTHS]) * 50.0
+    basis[L.CENTRES] = np.sort(np.abs(basis[L.CENTRES]))
+    weights = rng.normal(size=(nb, n + 1))
+    sums, matrix = np.empty((2, n + 1)), rng.normal(size=(2, 6))
+    scalars = (0.8, 0.01, 2.0, 4.6, 1000.0, 300.0, False, 0.0101)
+    for _ in range(20):
+        separate = [vec[L.EXECUTED].copy(), vec[0:6].copy(), matrix.copy()]
+        extra = vec[L.EXTRA : L.EXTRA + 2] if coupled else vec[L.NO_EXTRA :][:2]
+        separate += [vec[L.CONSTANT : L.CONSTANT + 2].copy(), extra.copy()]
+        separate += [basis[L.CENTRES].copy(), basis[L.WIDTHS].copy(), weights.copy()]
+        separate += [basis[L.EXPONENT].copy(), sums.copy()]
+        starts = [vec[r].copy() for r in (L.START, L.GOAL)]
+        inputs = [vec[r].copy() for r in (L.SHAPE, L.SHAPE_RATE, L.INPUT, L.INPUT_RATE)]
+        fixes = [vec[r].copy() for r in (L.FIX_GOAL, L.SHORTFALL)]
+        fixes += [vec[L.VELOCITY_SHORTFALL].copy()]
+        outs = [vec[L.OUT_Y].copy(), vec[L.OUT_YD].copy()]
+        x0, dt, tau, alpha, gain, k, hoffmann, end = scalars
+        expected = kernel.advance(
+            x0, dt, tau, alpha, gain, *separate, *starts, k, hoffmann, *inputs, end,
+            corrected, *fixes, *outs,
+        )  # fmt: skip
+        got = kernel.step(
+            x0, dt, tau, alpha, gain, k, hoffmann, end, corrected, coupled, vec,
+            basis, weights, sums, matrix,
+        )  # fmt: skip
+        assert got == expected
+        assert np.array_equal(vec[0:6], separate[1])
+        assert np.array_equal(vec[L.OUT_Y], outs[0])
+        assert np.array_equal(vec[L.OUT_YD], outs[1])
+        for row, array in zip(
+            (L.SHAPE, L.SHAPE_RATE, L.INPUT, L.INPUT_RATE), inputs, strict=True
+        ):
+            assert np.array_equal(vec[row], array)
+        scalars = (got[0], *scalars[1:])
