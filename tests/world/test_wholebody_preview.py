@@ -129,3 +129,21 @@ def test_the_preview_matches_the_simulated_robot_base_included(robot) -> None:
             ), j
     finally:
         sim.remove_controller(server)
+
+
+def test_the_arm_command_and_a_full_read_are_the_by_name_ones(robot) -> None:
+    _sim, hsr = robot
+    kin = HSRKinematics()
+    start = {**PREGRASP, "odom_x": 0.3, "odom_t": 0.2}
+    by_array, by_name = kinematic(hsr, start), kinematic(hsr, start)
+    rates = np.array([0.5, -3.0, 0.2, 7.0, -0.1])  # two past their speed limits
+    by_array.command_arm_velocities(rates)
+    by_name.command_joint_velocities(dict(zip(ARM_JOINTS, rates.tolist(), strict=True)))
+    for _ in range(3):
+        by_array.advance()
+        by_name.advance()
+    full = by_array.joint_positions(kin.joint_names)
+    named = [by_name.joint_positions([n])[0] for n in kin.joint_names]
+    assert full.tolist() == named
+    full[:] = 0.0  # a copy: the robot's state is not the caller's array
+    assert by_array.joint_positions(kin.joint_names).tolist() == named

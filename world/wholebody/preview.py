@@ -95,6 +95,15 @@ class KinematicRobot:
         self._base_target = np.zeros(3)
         self._base_applied = np.zeros(3)
         self._limits = {j: limits[j] for j in self._names if j in limits}
+        # Per period: the limited joints by index, and the arm's rows and speeds.
+        self._limited = [
+            (name, self._index[name], low, high)
+            for name, (low, high) in self._limits.items()
+        ]
+        self._base_at = tuple(self._index[j] for j in BASE_JOINTS)
+        self._arm = [
+            (self._index[j], float(spec.servos[j].max_velocity)) for j in ARM_JOINTS
+        ]
         #: The joints commanded past a limit in the latest period (on the real
         #: robot the servo pushes on the stop there, and its effort rises).
         self.pushed: tuple[str, ...] = ()
@@ -115,6 +124,8 @@ class KinematicRobot:
 
     def joint_positions(self, names: Sequence[str]) -> FloatArray:
         """Positions of the named joints [m or rad], (n,)."""
+        if names == self._names:  # every joint, in order: the executors' read
+            return self._q.copy()
         return np.array([self._q[self._index[n]] for n in names])
 
     def positions(self) -> dict[str, float]:
@@ -139,9 +150,9 @@ class KinematicRobot:
 
     def command_arm_velocities(self, velocities: NDArray[np.float64]) -> None:
         """:meth:`command_joint_velocities` for the arm's joints, in their order."""
-        self.command_joint_velocities(
-            dict(zip(ARM_JOINTS, velocities.tolist(), strict=True))
-        )
+        qd = self._qd
+        for (k, vmax), v in zip(self._arm, velocities.tolist(), strict=True):
+            qd[k] = min(vmax, max(-vmax, v))
 
     def command_joint_positions(self, positions: Mapping[str, float]) -> None:
         """Position set points: reached in one period at most the speed limit."""
@@ -169,16 +180,15 @@ class KinematicRobot:
         self._base_applied = self._base_applied + np.clip(
             self._base_target - self._base_applied, -self._base_step, self._base_step
         )
-        q, dt = self._q, self._period
+        q, qd, dt = self._q, self._qd, self._period
         pushed = []
-        for name, (low, high) in self._limits.items():
-            k = self._index[name]
-            wanted = q[k] + self._qd[k] * dt
+        for name, k, low, high in self._limited:
+            wanted = q[k] + qd[k] * dt
             if wanted > high or wanted < low:
                 pushed.append(name)
             q[k] = min(high, max(low, wanted))
         self.pushed = tuple(pushed)
-        x, y, t = (self._index[j] for j in BASE_JOINTS)
+        x, y, t = self._base_at
         c, s = math.cos(q[t]), math.sin(q[t])
         vx, vy, wz = self._base_applied
         q[x] += (c * vx - s * vy) * dt
