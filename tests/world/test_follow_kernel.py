@@ -12,6 +12,8 @@ from world.rotations import rotation_z
 from world.wholebody._follow_kernel import (
     follow_arithmetic,
     follow_arithmetic_reference,
+    follow_packed,
+    pack_constants,
 )
 from world.wholebody.ik import (
     DampingParams,
@@ -95,3 +97,29 @@ def test_the_compiled_step_computes_what_the_numpy_step_computed(kind: str) -> N
     if kind == "singular":
         assert damped > 100  # the damped branch was compared
     assert capped > 10  # and the limits acted
+
+
+@pytest.mark.parametrize("kind", ["plain", "singular"])
+def test_the_packed_step_is_the_step_on_separate_arrays(kind: str) -> None:
+    """The executor's call: the fixed arrays packed, read back as views, bit for bit."""
+    rng = np.random.default_rng(11)
+    solver = WDLSSolver(
+        6,
+        5,
+        task_weights=np.array([1.0, 1.0, 1.0, 0.1, 0.1, 0.1]),
+        joint_weights=np.array([2.0, 1.0, 1.0, 1.0, 1.0]),
+        damping=DampingParams(lambda_max=0.04, epsilon=0.04),
+    )
+    scale, sx, sq_inv, lambda_max2, epsilon = solver.kernel_arguments
+    constants = pack_constants(LOWER, UPPER, VMAX, GAINS, scale, sx, sq_inv)
+    keys = ("jac", "executed", "planned_frame", "velocity_frame", "T_world_frame")
+    keys += ("R_desired", "R_current", "yaw", "use_base", "q_arm")
+    for _ in range(200):
+        case = _case(rng, kind)
+        step = tuple(case[k] for k in keys)
+        want = follow_arithmetic(
+            *step, LOWER, UPPER, VMAX, GAINS, *solver.kernel_arguments
+        )
+        got = follow_packed(*step, constants, lambda_max2, epsilon)
+        for g, w in zip(got, want, strict=True):
+            assert np.array_equal(g, w)

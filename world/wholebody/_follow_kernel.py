@@ -42,7 +42,12 @@ from world.wholebody.ik import (
     split_velocity,
 )
 
-__all__ = ("follow_arithmetic", "follow_arithmetic_reference")
+__all__ = (
+    "follow_arithmetic",
+    "follow_arithmetic_reference",
+    "follow_packed",
+    "pack_constants",
+)
 
 
 @njit(cache=True)
@@ -275,6 +280,58 @@ def follow_arithmetic(  # noqa: PLR0917 - numba takes positional arguments
         [c * v_base[0] + s_yaw * v_base[1], -s_yaw * v_base[0] + c * v_base[1]]
     )
     return qd, wdls_qd, planned, v_base_frame, sigma_min, m_cap
+
+
+def pack_constants(  # noqa: PLR0917 - the kernel's constant arguments, in order
+    lower: np.ndarray,
+    upper: np.ndarray,
+    velocity_limit: np.ndarray,
+    gains: np.ndarray,
+    scale: np.ndarray,
+    sx: np.ndarray,
+    sq_inv: np.ndarray,
+) -> np.ndarray:
+    """:func:`follow_arithmetic`'s arguments that stay fixed over a goal, in one array.
+
+    :func:`follow_packed` reads them back as views: numba types every argument
+    of every call (about 0.1 us an array), and these seven do not change.
+    """
+    return np.concatenate(
+        [lower, upper, velocity_limit, gains, np.ravel(scale), sx, sq_inv]
+    ).astype(np.float64)
+
+
+@njit(cache=True)
+def follow_packed(  # noqa: PLR0917 - numba takes positional arguments
+    jac: np.ndarray,
+    executed: np.ndarray,
+    planned_frame: np.ndarray,
+    velocity_frame: np.ndarray,
+    T_world_frame: np.ndarray,
+    R_desired: np.ndarray,
+    R_current: np.ndarray,
+    yaw: float,
+    use_base: bool,
+    q_arm: np.ndarray,
+    constants: np.ndarray,
+    lambda_max2: float,
+    epsilon: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, float, float]:
+    """:func:`follow_arithmetic` with its fixed arrays from :func:`pack_constants`.
+
+    The same arithmetic on the same numbers: the views hold the values the
+    separate arrays held.
+    """
+    n = q_arm.shape[0]
+    at = 3 * n + 8  # after the limits, the speeds and the gains
+    return follow_arithmetic(
+        jac, executed, planned_frame, velocity_frame, T_world_frame, R_desired,
+        R_current, yaw, use_base, q_arm, constants[0:n], constants[n : 2 * n],
+        constants[2 * n : 3 * n], constants[3 * n : at],
+        constants[at : at + 6 * n].reshape((6, n)),
+        constants[at + 6 * n : at + 6 * n + 6],
+        constants[at + 6 * n + 6 : at + 7 * n + 6], lambda_max2, epsilon,
+    )  # fmt: skip
 
 
 def follow_arithmetic_reference(  # noqa: PLR0917 - the kernel's arguments

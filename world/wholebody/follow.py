@@ -68,7 +68,7 @@ class FollowMotionExecutor(GoalExecutor[FollowMotionGoal]):
             context.params.stall_window_s, context.params.stall_progress_m
         )
         p = context.params
-        self._gains = np.array(
+        gains = np.array(
             [
                 p.position_gain,
                 p.max_hand_speed_mps,
@@ -82,9 +82,17 @@ class FollowMotionExecutor(GoalExecutor[FollowMotionGoal]):
         )
         # Imported here, not at the top: numba takes a while to import, and only
         # a process that follows motions needs it.
-        from world.wholebody._follow_kernel import follow_arithmetic
+        from world.wholebody._follow_kernel import follow_packed, pack_constants
 
-        self._kernel = follow_arithmetic
+        self._kernel = follow_packed
+        # What stays fixed over the goal, in one array (the kernel's views).
+        scale, sx, sq_inv, self._lambda_max2, self._epsilon = (
+            context.solver.kernel_arguments
+        )
+        self._constants = pack_constants(
+            context.lower, context.upper, context.velocity_limit, gains, scale, sx,
+            sq_inv,
+        )  # fmt: skip
 
     def start(self, time_s: float) -> Finish | None:
         """Check the goal is reachable, then start the motion in the base frame.
@@ -161,11 +169,9 @@ class FollowMotionExecutor(GoalExecutor[FollowMotionGoal]):
             float(values[BASE_YAW_IN_VECTOR]),
             goal.use_base,
             q_arm,
-            context.lower,
-            context.upper,
-            context.velocity_limit,
-            self._gains,
-            *context.solver.kernel_arguments,
+            self._constants,
+            self._lambda_max2,
+            self._epsilon,
         )
         self._hsr.command_arm_velocities(qd)
         # The base never rotates; its share is a velocity in x-y.
