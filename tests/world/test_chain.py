@@ -46,6 +46,26 @@ def test_the_chain_gives_pinocchios_pose_and_jacobian(
         np.testing.assert_allclose(J, J_want, rtol=0.0, atol=1e-12)
 
 
+@pytest.mark.parametrize(
+    ("frame", "joints"),
+    [(GRASP_SITE, ARM_JOINTS), ("hand_palm_link", (*BASE_JOINTS, *ARM_JOINTS))],
+)
+def test_the_packed_chain_is_the_chain_on_separate_arrays(
+    kinematics: HSRKinematics, frame: str, joints: tuple[str, ...]
+) -> None:
+    """The control loop's call (the chain in two arrays) gives the same bits."""
+    from world.robot._chain_kernel import pose_and_jacobian
+
+    chain = SerialChain(kinematics, frame, joints)
+    rng = np.random.default_rng(3)
+    for _ in range(300):
+        values = _random_values(kinematics, rng)
+        T, J = chain.pose_and_jacobian(values)
+        T_want, J_want = pose_and_jacobian(values, *chain.kernel_arguments, len(joints))
+        assert np.array_equal(T, T_want)
+        assert np.array_equal(J, J_want)
+
+
 def test_a_frame_on_a_finger_is_refused(kinematics: HSRKinematics) -> None:
     with pytest.raises(ValueError, match="follows no independent joint linearly"):
         SerialChain(kinematics, "hand_l_distal_link")

@@ -11,7 +11,7 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ("pose_and_jacobian",)
+__all__ = ("pose_and_jacobian", "pose_and_jacobian_packed")
 
 
 @njit(cache=True)
@@ -115,3 +115,24 @@ def pose_and_jacobian(  # noqa: PLR0917 - numba takes positional arguments
             jac[1, col] += r * w1
             jac[2, col] += r * w2
     return T, jac
+
+
+@njit(cache=True)
+def pose_and_jacobian_packed(
+    values: np.ndarray, floats: np.ndarray, ints: np.ndarray, n_columns: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`pose_and_jacobian` with the chain packed (``SerialChain``'s layout).
+
+    ``floats`` holds the placements (n, 4, 4), the axes (n, 3), the ratios (n,)
+    and the frame's placement (4, 4); ``ints`` the revolute flags, the sources and
+    the columns (n each). The same arithmetic on the same numbers, in two
+    arguments where there were seven (numba types each argument of each call).
+    """
+    n = ints.shape[0] // 3
+    a = 16 * n
+    b = a + 3 * n
+    return pose_and_jacobian(
+        values, floats[0:a].reshape((n, 4, 4)), floats[a:b].reshape((n, 3)),
+        ints[0:n], ints[n : 2 * n], floats[b : b + n], ints[2 * n : 3 * n],
+        floats[b + n : b + n + 16].reshape((4, 4)), n_columns,
+    )  # fmt: skip

@@ -141,9 +141,21 @@ class SerialChain:
         self._n_columns = len(self.joints)
         # Imported here: numba takes a while to import, and only a process that
         # runs the control loop needs it.
-        from world.robot._chain_kernel import pose_and_jacobian
+        from world.robot._chain_kernel import pose_and_jacobian_packed
 
-        self._kernel = pose_and_jacobian
+        self._kernel = pose_and_jacobian_packed
+        # The chain in two arrays for the control loop's call (the kernel's views).
+        self._floats = np.concatenate(
+            [
+                self._placements.ravel(),
+                self._axes.ravel(),
+                self._ratio,
+                self._frame_placement.ravel(),
+            ]
+        )
+        self._ints = np.concatenate(
+            [self._revolute.astype(np.int64), self._source, self._column]
+        )
 
     @property
     def kernel_arguments(self) -> tuple[Any, ...]:
@@ -168,7 +180,4 @@ class SerialChain:
             ``T_world_frame`` (4, 4) and ``J`` (6, len(joints)), as
             :meth:`HSRKinematics.pose_and_jacobian` gives them.
         """
-        return self._kernel(
-            values, self._placements, self._axes, self._revolute, self._source,
-            self._ratio, self._column, self._frame_placement, self._n_columns,
-        )  # fmt: skip
+        return self._kernel(values, self._floats, self._ints, self._n_columns)
