@@ -3,11 +3,17 @@
 The stepper keeps every per-dimension vector of a step as a row of one
 ``(VECTOR_ROWS, n_dims)`` array and the basis (centres, widths, the exponents'
 scratch) as the rows of one ``(3, n_basis)`` array, so that the compiled step
-(:func:`primitives._step_kernel.step`) takes five arrays rather than twenty-five:
-numba types every argument on every call (about 0.1 us an array), which was half
-of a step's cost. Its attributes (``_rows``, ``_y0``, ...) are views of these
-rows, so the arithmetic reads the same numbers as with separate arrays. No numba
-here: the stepper imports this at once and the kernels lazily.
+(:func:`primitives._step_kernel.step`) takes five arrays rather than twenty-one:
+numba types every argument on every call (about 0.14 us an array here: the
+compiled call 3.8 -> 2.2 us). Its attributes (``_rows``, ``_y0``, ...) are views
+of these rows, so the arithmetic reads the same numbers as with separate arrays.
+No numba here: the stepper imports this at once and the kernels lazily.
+
+The kernels take these numbers as constants when they are compiled, and numba's
+cache (``cache=True``) does not notice a change in this file: after changing a
+row, touch ``_step_kernel.py`` (or delete its ``__pycache__``) so that it is
+compiled again. ``tests/primitives/test_stepper.py`` fails while the cache holds
+the old rows (it builds the separate arrays from the rows here).
 """
 
 from __future__ import annotations
