@@ -307,25 +307,17 @@ class DMPStepper:
         return u, self._rate / self._tau
 
     def _read_out(self) -> None:
-        """The plan as read out: the state, with the end correction."""
-        corrected, goal, shortfall, velocity_shortfall = self._correction()
+        """The plan as read out: the state, with the end correction.
+
+        The correction's goal and shortfalls are the packed state's rows (set
+        with the correction); without one the kernel does not read them.
+        """
+        fix = self._fix_rows
         self._kernel.read_out(
             self._x, self._rate, self._tau, self._alpha_x, self._end_phase,
-            self._rows, corrected, goal, shortfall, velocity_shortfall,
+            self._rows, self._fix is not None, fix[0], fix[1], fix[2],
             self._out[0], self._out[1],
         )  # fmt: skip
-
-    def _correction(
-        self,
-    ) -> tuple[bool, NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-        """The end correction as the kernels take it: on, goal, shortfalls.
-
-        Without one, the arrays are placeholders the kernels do not read.
-        """
-        fix = self._fix
-        if fix is None:
-            return False, self._g, self._g, self._g
-        return True, fix.goal, fix.shortfall, fix.velocity_shortfall
 
     def _predict_end(self) -> None:
         """Step a copy, without the correction or phase stopping, to the nominal end."""
