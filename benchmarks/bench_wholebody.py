@@ -42,8 +42,9 @@ from world.robot.chain import SerialChain
 from world.robot.kinematics import HSRKinematics
 from world.robot.names import ARM_JOINTS, GRASP_SITE, HSRB_MJCF
 from world.wholebody._follow_kernel import (
-    follow_arithmetic,
     follow_arithmetic_reference,
+    follow_packed,
+    pack_constants,
 )
 from world.wholebody.goals import ArmConfigurationGoal, FollowMotionGoal, GoalState
 from world.wholebody.ik import (
@@ -97,6 +98,9 @@ def _lucy(configs: list[dict[str, float]]) -> dict[str, float]:
     upper = np.full(5, np.inf)
     vmax = np.array([0.15, 1.0, 1.0, 1.0, 1.0])
     gains = np.array([5.0, 0.15, 2.0, 0.8, 0.06, 0.12, DT_S, 0.005])
+    # The fixed arrays packed, as the follow executor calls the kernel.
+    scale, sx, sq_inv, lambda_max2, epsilon = solver.kernel_arguments
+    constants = pack_constants(lower, upper, vmax, gains, scale, sx, sq_inv)
     frame = np.eye(4)
     zero = np.zeros(3)
     names = kin.joint_names
@@ -119,10 +123,9 @@ def _lucy(configs: list[dict[str, float]]) -> dict[str, float]:
 
     def compiled(i: int) -> None:
         T = poses[i]
-        follow_arithmetic(
+        follow_packed(
             jacs[i], T[:3, 3], targets[i], zero, frame, held[i], T[:3, :3], 0.0,
-            True, readings[i][3:8], lower, upper, vmax, gains,
-            *solver.kernel_arguments,
+            True, readings[i][3:8], constants, lambda_max2, epsilon,
         )  # fmt: skip
 
     def numpy_reference(i: int) -> None:
@@ -135,10 +138,9 @@ def _lucy(configs: list[dict[str, float]]) -> dict[str, float]:
 
     def full(i: int) -> None:
         T, jac = chain.pose_and_jacobian(readings[i])
-        follow_arithmetic(
+        follow_packed(
             jac, T[:3, 3], targets[i], zero, frame, held[i], T[:3, :3], 0.0,
-            True, readings[i][3:8], lower, upper, vmax, gains,
-            *solver.kernel_arguments,
+            True, readings[i][3:8], constants, lambda_max2, epsilon,
         )  # fmt: skip
 
     n = len(configs)
