@@ -27,6 +27,11 @@ from tqdm import tqdm
 from common import InputError
 from executive.campaign.lock import CampaignLock
 from executive.campaign.results import RESULTS_FILE, ResultStore, TrialResult
+from executive.campaign.threads import (
+    available_cores,
+    thread_settings,
+    worker_environment,
+)
 from executive.trial.record import TrialError
 from executive.trial.request import TrialRequest
 
@@ -266,9 +271,12 @@ def _run_pool(
     """
     # spawn, not fork: MuJoCo's GL contexts and threads do not survive a fork.
     context = multiprocessing.get_context("spawn")
+    # Each worker's libraries get their share of the cores, not all of them
+    # (executive.campaign.threads).
+    threads = thread_settings(workers, cores=available_cores())
     # A manager's queue, not a pipe: a put returns once the result is with the
     # manager, so a worker that dies cannot leave half a message behind.
-    with context.Manager() as manager:
+    with worker_environment(threads), context.Manager() as manager:
         _run_cells(
             pending, trial_fn, workers, record, context=context, results=manager.Queue()
         )
@@ -379,7 +387,13 @@ def _run_ray(
         else:
             ray.init(address=address, log_to_driver=False, configure_logging=False)
     try:
-        remote = ray.remote(num_cpus=1, max_retries=_MAX_CRASHES - 1)(_safe_run)
+        # One CPU per task, so one thread per library in each (as Ray does for
+        # OpenMP alone; executive.campaign.threads).
+        remote = ray.remote(
+            num_cpus=1,
+            max_retries=_MAX_CRASHES - 1,
+            runtime_env={"env_vars": thread_settings(1, cores=1)},
+        )(_safe_run)
         refs = {remote.remote(trial_fn, t): t for t in pending}
         waiting = list(refs)
         while waiting:

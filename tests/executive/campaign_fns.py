@@ -90,3 +90,12 @@ def pid_trial(trial: TrialRequest) -> TrialRecord:
     """Notes which process ran the trial: its pid as the record's tick count."""
     record = seeded_trial(trial)
     return dataclasses.replace(record, ticks=os.getpid())
+
+
+def threads_trial(trial: TrialRequest) -> TrialRecord:
+    """Notes the worker's thread settings (executive.campaign.threads) as its tree."""
+    from executive.campaign.threads import THREAD_VARIABLES
+
+    record = seeded_trial(trial)
+    settings = ",".join(f"{name}={os.environ.get(name)}" for name in THREAD_VARIABLES)
+    return dataclasses.replace(record, tree=settings)
