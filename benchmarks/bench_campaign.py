@@ -4,8 +4,11 @@ Runs trials of ``configs/campaigns/table1_lucy.yaml`` (the 300-trial Table 1
 campaign of the baseline tree) through the campaign runner (the process pool the
 ``lucy campaign`` command uses, no recordings) into temporary directories, first
 on one worker, then on two, and prints the wall time, the throughput and the
-two-worker speed-up. Issue #17's targets: the 300 trials in at most 90 s on two
-workers, and two workers at least 1.8x one.
+two-worker speed-up. One worker runs in the benchmark's own process, its libraries
+with their own thread counts; two get the cores shared out among their libraries'
+thread pools as every campaign does (``executive.campaign.threads``). Issue #17's
+targets: the 300 trials in at most 90 s on two workers, and two workers at least
+1.8x one.
 
 By default it runs a subset that keeps the campaign's shape (every trial of the
 first ``LUCY_BENCH_CELLS`` cells, 6 unless set: ten seeds per cell, so each worker
@@ -13,7 +16,10 @@ builds a rig per cell as in the full campaign) and projects the 300-trial time f
 the two-worker throughput; ``LUCY_BENCH_CAMPAIGN=full`` runs all 300 trials (about
 six minutes for both runs). As the machine's own peer it also times a CPU-bound
 pure-Python loop in one process and in two at once: the speed-up two cores give at
-all.
+all; and warm trials (rigs built, first trials run) in one process alone and in
+two at once, interleaved the same way, the speed-up of the trials themselves
+without the campaign's start-up, rig builds and last trials, and less at the mercy
+of the machine's drift between the one-worker and the two-worker runs.
 
     python -m benchmarks campaign
     LUCY_BENCH_CAMPAIGN=full python -m benchmarks campaign
@@ -28,9 +34,15 @@ import statistics
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 from common import REPO_ROOT
 from executive.campaign import load_campaign, plan_trials, run_campaign
+from executive.campaign.threads import (
+    available_cores,
+    thread_settings,
+    worker_environment,
+)
 from executive.campaign.worker import run_campaign_trial
 from executive.trial.request import TrialRequest
 
@@ -97,6 +109,71 @@ def _machine_scaling() -> float:
     return 2.0 * statistics.median(alone) / statistics.median(together)
 
 
+#: Warm trials of the scaling measure: two cells of the campaign, in turn.
+_WARM_CASES = (
+    ("configs/tasks/grasp.yaml", "dining_table", "noodle_box", 101),
+    ("configs/tasks/grasp.yaml", "coffee_table", "mug", 102),
+)
+#: Seconds of each alone or together spell of the scaling measure.
+_SPELL_S = 5.0
+
+_warm: list[tuple[Any, Any, Any]] = []
+
+
+def _warm_up() -> None:
+    """A pool process's initializer: build the rigs and run each case once."""
+    from executive.trial.request import TrialRequest
+    from executive.trial.rig import cached_rig
+    from executive.trial.run import load_trial_tree, run_trial
+
+    for task, scene, obj, seed in _WARM_CASES:
+        request = TrialRequest(
+            task=REPO_ROOT / task, scene=scene, object=obj, seed=seed
+        )
+        tree, rig = load_trial_tree(request), cached_rig(scene, obj)
+        run_trial(request, tree=tree, rig=rig)
+        _warm.append((request, tree, rig))
+
+
+def _warm_trials(seconds: float) -> float:
+    """Warm trials in turn for about ``seconds`` [trials per second]."""
+    from executive.trial.run import run_trial
+
+    start = time.perf_counter()
+    done = 0
+    while time.perf_counter() - start < seconds:
+        request, tree, rig = _warm[done % len(_warm)]
+        run_trial(request, tree=tree, rig=rig)
+        done += 1
+    return done / (time.perf_counter() - start)
+
+
+def _trial_scaling() -> tuple[float, float]:
+    """Warm trials in one process alone, then in two at once, interleaved.
+
+    The two processes start as a two-worker campaign's do (the cores shared out
+    among their libraries' thread pools) and build their rigs first, so only
+    trials are timed; alone and together alternate five times (the machine's
+    speed drifts) and the medians are compared, like :func:`_machine_scaling`.
+
+    Returns:
+        (trials per second alone, two at once over alone).
+    """
+    context = multiprocessing.get_context("spawn")
+    alone, together = [], []
+    with (
+        worker_environment(thread_settings(2, cores=available_cores())),
+        context.Pool(2, initializer=_warm_up) as pool,
+    ):
+        pool.map(_spin, [0, 1], chunksize=1)  # both processes started and warm
+        for _ in range(5):
+            alone.append(pool.apply(_warm_trials, (_SPELL_S,)))
+            together.append(sum(pool.map(_warm_trials, [_SPELL_S] * 2, chunksize=1)))
+    return statistics.median(alone), statistics.median(together) / statistics.median(
+        alone
+    )
+
+
 def main() -> None:
     """Print one-worker and two-worker wall time and throughput."""
     trials, total = _trials()
@@ -104,6 +181,12 @@ def main() -> None:
         f"{len(trials)} trials of {CAMPAIGN.relative_to(REPO_ROOT)} "
         f"({'all' if len(trials) == total else f'a subset of {total}'}), "
         "process pool, no recordings"
+    )
+    shares = thread_settings(2, cores=available_cores())
+    print(
+        "one worker runs in this process with the libraries' own thread counts; "
+        "each of two gets "
+        + (", ".join(f"{k}={v}" for k, v in shares.items()) or "the threads you set")
     )
     print(f"{'workers':>8} {'wall [s]':>9} {'trials/s':>9} {f'{total} trials [s]':>16}")
     rates = {}
@@ -115,6 +198,11 @@ def main() -> None:
     print(
         f"the machine itself (a pure-Python loop in one process, then in two at "
         f"once): {_machine_scaling():.2f}x"
+    )
+    rate, scaling = _trial_scaling()
+    print(
+        f"warm trials, one process alone ({rate:.2f} trials/s) and two at once as two "
+        f"workers start, interleaved: {scaling:.2f}x"
     )
     print(
         f"two workers / one: {rates[2] / rates[1]:.2f}x (target >= 1.8x); "
