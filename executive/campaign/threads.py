@@ -4,12 +4,13 @@ A trial's libraries start thread pools of their own when they load: Mesa's
 llvmpipe (the CPU renderer) renders each frame on one thread per core, and
 OpenBLAS (numpy's and scipy's), OpenMP and OpenCV size their pools to the cores
 too. In a campaign with as many workers as cores, every worker's pools then
-compete for the cores the other workers need, and idle pool threads wait
-actively for a while before they sleep. On the 2-core machine of docs/speed.md,
-two workers ran about a tenth more trials per second with one thread per
-library each (the fifth round there), and the records were the same bit for
-bit: each library's thread count changes how its work is shared out, not what
-it computes (replays in that section).
+compete for the cores the other workers need (and OpenBLAS's and OpenCV's idle
+threads may wait actively before they sleep). On the 2-core machine of
+docs/speed.md, two workers ran the campaign benchmark's subset in 8 % less time on
+average with one thread per library each, and warm trials in two processes
+scaled 1.97-2.12x one instead of 1.76-1.78x (the fifth round there); the records
+were the same bit for bit: a library's thread count changes how its work is
+shared out, not what it computes (the replays and whole campaigns there).
 
 So :func:`worker_environment` shares the cores out among the workers, the way
 Ray sets ``OMP_NUM_THREADS`` for a task from its CPUs. A variable already set in
@@ -22,7 +23,12 @@ import os
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 
-__all__ = ("THREAD_VARIABLES", "thread_settings", "worker_environment")
+__all__ = (
+    "THREAD_VARIABLES",
+    "available_cores",
+    "thread_settings",
+    "worker_environment",
+)
 
 #: The environment variables the libraries read when they load, to size their
 #: thread pools: OpenMP, OpenBLAS, MKL, OpenCV, Mesa's llvmpipe.
@@ -68,9 +74,10 @@ def worker_environment(settings: Mapping[str, str]) -> Iterator[None]:
     """While active, processes started from here get ``settings`` in their environment.
 
     The variables are set in this process's environment, which a spawned process
-    copies when it starts, and removed again on exit (they are only ones this
-    process did not have: :func:`thread_settings`). This process's own
-    libraries have read theirs when they loaded and do not change.
+    copies when it starts, and removed again on exit (only the ones this process
+    did not have are set: :func:`thread_settings`). This process's own libraries
+    read theirs when they loaded (Mesa's when the process first renders, which a
+    campaign's own process does not do while its pool runs).
     """
     added = [name for name in settings if name not in os.environ]
     for name in added:
