@@ -32,6 +32,7 @@ from ruamel.yaml.events import (
     SequenceEndEvent,
     SequenceStartEvent,
 )
+from ruamel.yaml.parser import RoundTripParser
 
 from common.errors import ConfigError
 
@@ -152,8 +153,9 @@ def _copy_document(node: Any) -> Any:
 def _parse(text: str, path: Path, what: str) -> Any:
     """The document in ``text`` (of ``path``), checked; see :func:`load_yaml`."""
     yaml = YAML(typ="rt")
+    yaml.Parser = _CheckedParser
+    yaml.parser.check = _EventCheck(path, what)
     try:
-        _check_events(yaml, text, path, what)
         data = yaml.load(text)
     except MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
@@ -166,7 +168,7 @@ def _parse(text: str, path: Path, what: str) -> Any:
         ) from None
     except YAMLError as exc:
         raise ConfigError(f"not valid YAML: {exc}", source=path) from None
-    except RecursionError:  # a safety net: _check_events bounds the depth
+    except RecursionError:  # a safety net: _EventCheck bounds the depth
         raise ConfigError(
             f"{what} nests too deep to read",
             source=path,
@@ -239,14 +241,28 @@ def _check_text(text: str, path: Path, what: str) -> None:
             depth = max(0, depth - 1)
 
 
-def _check_events(yaml: YAML, text: str, path: Path, what: str) -> None:
-    """Nesting depth, and the size the document expands to with its aliases."""
-    # The expanded size of each collection still open, and of each anchored node.
-    open_sizes: list[int] = []
-    anchor_of: list[str | None] = []
-    anchored: dict[str, int] = {}
-    total = 0
-    for event in yaml.parse(text):
+class _EventCheck:
+    """Nesting depth, tags and the size the document expands to with its aliases.
+
+    Fed the parser's events one at a time, as the composer takes them
+    (:class:`_CheckedParser`), so a document is scanned once to check and load it.
+    It raises before the composer goes a level deeper than :data:`MAX_YAML_DEPTH`,
+    and before anything is built from a document past :data:`MAX_YAML_NODES`
+    (the composer shares an alias's node, the constructor builds it once).
+    """
+
+    def __init__(self, path: Path, what: str) -> None:
+        self._path, self._what = path, what
+        # The expanded size of each collection still open, and of each anchored node.
+        self._open_sizes: list[int] = []
+        self._anchor_of: list[str | None] = []
+        self._anchored: dict[str, int] = {}
+        self._total = 0
+
+    def see(self, event: Any) -> None:
+        """Check one event (in document order)."""
+        path, what = self._path, self._what
+        open_sizes = self._open_sizes
         tag = getattr(event, "tag", None)
         if tag is not None and str(tag) not in _PLAIN_TAGS:
             raise ConfigError(
@@ -264,25 +280,25 @@ def _check_events(yaml: YAML, text: str, path: Path, what: str) -> None:
                     fix=f"Nest at most {MAX_YAML_DEPTH} levels",
                 )
             open_sizes.append(1)
-            anchor_of.append(event.anchor)
-            continue
+            self._anchor_of.append(event.anchor)
+            return
         if isinstance(event, (MappingEndEvent, SequenceEndEvent)):
             size = open_sizes.pop()
-            anchor = anchor_of.pop()
+            anchor = self._anchor_of.pop()
             if anchor is not None:
-                anchored[anchor] = size
+                self._anchored[anchor] = size
         elif isinstance(event, AliasEvent):
-            size = anchored.get(event.anchor, 1)
+            size = self._anchored.get(event.anchor, 1)
         elif isinstance(event, ScalarEvent):
             size = 1
             if event.anchor is not None:
-                anchored[event.anchor] = 1
+                self._anchored[event.anchor] = 1
         else:
-            continue
+            return
         if open_sizes:
             open_sizes[-1] += size
-        total = max(total, sum(open_sizes), size)
-        if total > MAX_YAML_NODES:
+        self._total = max(self._total, sum(open_sizes), size)
+        if self._total > MAX_YAML_NODES:
             raise ConfigError(
                 f"{what} expands to more than {MAX_YAML_NODES} values through its "
                 "aliases (*name)",
@@ -290,6 +306,25 @@ def _check_events(yaml: YAML, text: str, path: Path, what: str) -> None:
                 line=event.start_mark.line + 1,
                 fix="Write the values out, or use fewer aliases",
             )
+
+
+class _CheckedParser(RoundTripParser):
+    """ruamel's round-trip parser, each event checked as the composer takes it.
+
+    ``YAML.Parser`` is the class ruamel builds its parser from; the composer takes
+    every event through :meth:`get_event`. Before, the document was parsed twice,
+    once to check it and once to load it: the appearance model and the primitive
+    library, read by every process that builds a rig, took about 1 s that way
+    (docs/speed.md, the fifth round).
+    """
+
+    check: _EventCheck | None = None
+
+    def get_event(self) -> Any:
+        event = super().get_event()
+        if self.check is not None:
+            self.check.see(event)
+        return event
 
 
 def line_of(node: Any, loc: Sequence[int | str]) -> int | None:

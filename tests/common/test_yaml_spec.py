@@ -84,6 +84,36 @@ def test_syntax_error_has_line(tmp_path: Path) -> None:
     assert "not valid YAML" in str(info.value)
 
 
+def test_a_tag_is_refused_at_its_line(tmp_path: Path) -> None:
+    path = _write(tmp_path, "name: a\nparts:\n  - !!python/object {width_m: 1}\n")
+    with pytest.raises(ConfigError, match="YAML tag") as info:
+        load_yaml(path)
+    assert info.value.line == 3
+
+
+def test_nesting_past_the_limit_is_refused_at_its_line(tmp_path: Path) -> None:
+    # Block nesting, one level a line: the check stops it, not Python's recursion
+    # limit (the composer recurses once per level).
+    from common.yaml_spec import MAX_YAML_DEPTH
+
+    text = (
+        "".join(f"{'  ' * i}k{i}:\n" for i in range(MAX_YAML_DEPTH + 5))
+        + "  " * (MAX_YAML_DEPTH + 5)
+        + "v\n"
+    )
+    with pytest.raises(ConfigError, match=f"more than {MAX_YAML_DEPTH} levels") as info:
+        load_yaml(_write(tmp_path, text))
+    assert info.value.line == MAX_YAML_DEPTH + 1
+
+
+def test_an_alias_bomb_is_refused_before_it_is_built(tmp_path: Path) -> None:
+    lines = ["name: a", 'a0: &a0 ["x","x","x","x","x","x","x","x","x"]']
+    lines += [f"a{i}: &a{i} [{','.join([f'*a{i - 1}'] * 9)}]" for i in range(1, 8)]
+    with pytest.raises(ConfigError, match="aliases") as info:
+        load_yaml(_write(tmp_path, "\n".join(lines) + "\n"))
+    assert info.value.line is not None
+
+
 def test_empty_file(tmp_path: Path) -> None:
     path = _write(tmp_path, "")
     with pytest.raises(ConfigError, match="is empty"):
