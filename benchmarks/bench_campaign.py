@@ -33,6 +33,7 @@ import os
 import statistics
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -93,20 +94,33 @@ def _spin(_: int) -> float:
     return time.perf_counter() - start
 
 
+def _alone_and_together(
+    pool: Any, fn: Callable[[Any], float], arg: Any
+) -> tuple[list[float], list[list[float]]]:
+    """``fn(arg)`` in one of the pool's two processes, then in both at once.
+
+    Alone and together alternate five times (the machine's speed drifts).
+
+    Returns:
+        (the five results alone, the five pairs of results together).
+    """
+    pool.map(_spin, [0, 1], chunksize=1)  # both processes started and warm
+    alone, together = [], []
+    for _ in range(5):
+        alone.append(pool.apply(fn, (arg,)))
+        together.append(pool.map(fn, [arg, arg], chunksize=1))
+    return alone, together
+
+
 def _machine_scaling() -> float:
     """Throughput of two loops at once over one alone, in the same two processes.
 
-    Alone and together alternate five times (the machine's speed drifts); the
-    medians are compared.
+    The medians of :func:`_alone_and_together` are compared.
     """
     context = multiprocessing.get_context("spawn")
-    alone, together = [], []
     with context.Pool(2) as pool:
-        pool.map(_spin, [0, 1])  # both processes started and warm
-        for _ in range(5):
-            alone.append(pool.apply(_spin, (0,)))
-            together.append(max(pool.map(_spin, [0, 1], chunksize=1)))
-    return 2.0 * statistics.median(alone) / statistics.median(together)
+        alone, together = _alone_and_together(pool, _spin, 0)
+    return 2.0 * statistics.median(alone) / statistics.median(max(t) for t in together)
 
 
 #: Warm trials of the scaling measure: two cells of the campaign, in turn.
@@ -153,25 +167,20 @@ def _trial_scaling() -> tuple[float, float]:
 
     The two processes start as a two-worker campaign's do (the cores shared out
     among their libraries' thread pools) and build their rigs first, so only
-    trials are timed; alone and together alternate five times (the machine's
-    speed drifts) and the medians are compared, like :func:`_machine_scaling`.
+    trials are timed; the medians of :func:`_alone_and_together` are compared,
+    like :func:`_machine_scaling`.
 
     Returns:
         (trials per second alone, two at once over alone).
     """
     context = multiprocessing.get_context("spawn")
-    alone, together = [], []
     with (
         worker_environment(thread_settings(2, cores=available_cores())),
         context.Pool(2, initializer=_warm_up) as pool,
     ):
-        pool.map(_spin, [0, 1], chunksize=1)  # both processes started and warm
-        for _ in range(5):
-            alone.append(pool.apply(_warm_trials, (_SPELL_S,)))
-            together.append(sum(pool.map(_warm_trials, [_SPELL_S] * 2, chunksize=1)))
-    return statistics.median(alone), statistics.median(together) / statistics.median(
-        alone
-    )
+        alone, together = _alone_and_together(pool, _warm_trials, _SPELL_S)
+    rate = statistics.median(alone)
+    return rate, statistics.median(sum(t) for t in together) / rate
 
 
 def main() -> None:
